@@ -14,12 +14,15 @@
 #include <utility>
 #include <vector>
 
+#include "state/keys.h"
+
 namespace glshim {
 
 // Colour and depth storage of one drawable. Row 0 is the bottom row (GL window
 // coordinates). colour: one uint32 per pixel, bytes R,G,B,A in memory order
 // (little-endian value r | g<<8 | b<<16 | a<<24). depth: 24-bit unsigned
-// normalised depth in the low bits (0 = near, 0xFFFFFF = far).
+// normalised depth in the low bits (0 = near, 0xFFFFFF = far) and the 8-bit
+// stencil index in bits 24..31 (D24S8; zero when the drawable has no stencil).
 struct Framebuffer {
     int width = 0, height = 0;
     std::vector<uint32_t> color;
@@ -33,6 +36,7 @@ struct Framebuffer {
 };
 
 constexpr uint32_t kDepthMax = 0xFFFFFFu;  // 24 depth bits
+constexpr int kStencilShift = 24;          // stencil index: bits 24..31 of the depth word
 
 namespace raster {
 
@@ -49,27 +53,68 @@ struct Vertex {
     float var[kMaxVaryings];
 };
 
-enum class DepthFunc : uint8_t { Never, Less, Equal, Lequal, Greater, Notequal, Gequal, Always };
+using DepthFunc = fragment::CompareFunc;  // Never, Less, Equal, Lequal, Greater, Notequal, Gequal, Always
 
-// Optional per-fragment colour computation (GL_PHONG_WIN). Called with the
-// interpolated varyings; writes RGBA in [0,1].
-using ShadeFn = void (*)(const void* user, const float* var, float rgba[4]);
-
-// The fragment state one batch of primitives uses. Immutable once handed to
-// the rasterizer (shared by queued primitives until they are drawn).
+// The state one batch of primitives is drawn with, in GL's terms (values as
+// the GL state holds them, already validated by the API). Immutable once
+// handed to the rasterizer (shared by queued primitives until they are drawn).
+// The rasterizer folds it once into a FragmentKey + FragmentParams
+// (state/keys.cpp: fragment_key / fragment_params) and the interned routine.
 struct DrawState {
+    // 4.1.2 scissor
+    bool scissor_test = false;
+    int scissor_x = 0, scissor_y = 0, scissor_w = 0, scissor_h = 0;
+    // 4.1.4 alpha test
+    bool alpha_test = false;
+    DepthFunc alpha_func = DepthFunc::Always;
+    float alpha_ref = 0.0f;  // [0,1]
+    // 4.1.5 stencil (stencil_bits 0: no stencil buffer, the test always passes)
+    bool stencil_test = false;
+    int stencil_bits = 0;
+    DepthFunc stencil_func = DepthFunc::Always;
+    int stencil_ref = 0;
+    uint32_t stencil_value_mask = ~0u, stencil_write_mask = ~0u;
+    fragment::StencilOp stencil_fail = fragment::StencilOp::Keep;
+    fragment::StencilOp stencil_zfail = fragment::StencilOp::Keep;
+    fragment::StencilOp stencil_zpass = fragment::StencilOp::Keep;
+    // 4.1.6 depth
     bool depth_test = false;
     DepthFunc depth_func = DepthFunc::Less;
     bool depth_write = true;
-    bool scissor_test = false;
-    int scissor_x = 0, scissor_y = 0, scissor_w = 0, scissor_h = 0;
+    // 4.1.7 blending
+    bool blend = false;
+    fragment::BlendEquation blend_equation = fragment::BlendEquation::Add;
+    fragment::BlendFactor blend_src_rgb = fragment::BlendFactor::One, blend_dst_rgb = fragment::BlendFactor::Zero;
+    fragment::BlendFactor blend_src_alpha = fragment::BlendFactor::One, blend_dst_alpha = fragment::BlendFactor::Zero;
+    float blend_color[4] = {0, 0, 0, 0};
+    // 4.1.9 logic op (0..15 = GL_CLEAR .. GL_SET)
+    bool logic_op_enabled = false;
+    uint8_t logic_op = 3;
+    // 4.2.2
     uint8_t color_mask = 0xF;  // bit 0 red, 1 green, 2 blue, 3 alpha
+    // 3.10 fog (FogMode::Off when disabled); the varying at layout.fog
+    fragment::FogMode fog = fragment::FogMode::Off;
+    bool fog_per_vertex = false;  // the varying holds the factor f, not the coordinate c
+    float fog_density = 1.0f, fog_start = 0.0f, fog_end = 1.0f;
+    float fog_color[4] = {0, 0, 0, 0};
+    // 3.9 colour sum: the secondary colour at layout.secondary is added
+    bool color_sum = false;
+    // interpolation
     bool flat = false;         // colour var[0..3] of the provoking vertex for the whole primitive
-    int num_varyings = 4;      // var[0 .. num_varyings-1] are interpolated (>= 4)
+    int num_varyings = 4;      // var[0 .. num_varyings-1] are interpolated (>= 4); = layout.count
+    VaryingLayout layout;
     bool perspective = true;   // perspective-correct varyings; false: linear in screen space
-    float point_size = 1.0f;   // already clamped to the supported range
+    // 3.3 points, 3.4 lines, 3.5 polygons
+    float point_size = 1.0f;   // already clamped to the supported range (per-vertex sizes: Vertex::point_size)
     float line_width = 1.0f;   // already clamped to the supported range
-    ShadeFn shade = nullptr;   // non-null: colour per fragment from the varyings
+    bool point_smooth = false, line_smooth = false, polygon_smooth = false;
+    bool line_stipple = false;
+    int line_stipple_factor = 1;
+    uint16_t line_stipple_pattern = 0xFFFF;
+    bool polygon_stipple = false;
+    uint32_t polygon_stipple_pattern[32] = {};
+    // GL_PHONG_WIN: the colour of a block's fragments from the lighting equation
+    fragment::BlockShadeFn shade = nullptr;
     const void* shade_user = nullptr;
     std::shared_ptr<const void> shade_owner;  // keeps shade_user alive while primitives are queued
 };
@@ -102,14 +147,33 @@ public:
 
     // provoking: index (0..2 / 0..1) of the vertex whose colour a flat primitive takes.
     void triangle(const Vertex& a, const Vertex& b, const Vertex& c, int provoking);
-    void line(const Vertex& a, const Vertex& b, int provoking);
+    // reset_stipple: the line stipple counter restarts at this segment (3.4.2:
+    // each independent segment, the first segment of a strip or loop); false
+    // continues it from the previous segment.
+    void line(const Vertex& a, const Vertex& b, int provoking, bool reset_stipple = true);
     void point(const Vertex& v);
+    // A point of its own derived size (3.3 point parameters); <= 0: the state's size.
+    void point(const Vertex& v, float size);
 
     // glClear: fills the colour buffer (honouring colour_mask) and/or the depth
     // buffer, restricted to the scissor box when scissor_test is set. Ordered
     // with the primitives around it.
     void clear(bool color, uint32_t rgba, uint8_t color_mask, bool depth, uint32_t depth_value,
                bool scissor_test, int sx, int sy, int sw, int sh);
+    // The same with the stencil buffer (4.2.3: the stencil write mask applies).
+    struct ClearRequest {
+        bool color = false;
+        uint32_t rgba = 0;
+        uint8_t color_mask = 0xF;
+        bool depth = false;
+        uint32_t depth_value = 0;      // 24-bit
+        bool stencil = false;
+        uint8_t stencil_value = 0;
+        uint8_t stencil_mask = 0xFF;   // glStencilMask bits written
+        bool scissor_test = false;
+        int sx = 0, sy = 0, sw = 0, sh = 0;
+    };
+    void clear(const ClearRequest& req);
 
     // Completes all queued work; afterwards the framebuffer holds every
     // primitive and clear issued so far.

@@ -111,9 +111,41 @@ struct RasterizationState {  // 3.3 - 3.5
     GLushort line_stipple_pattern = 0xFFFF;
     float polygon_offset_factor = 0.0f, polygon_offset_units = 0.0f;
     bool polygon_offset_fill = false, polygon_offset_line = false, polygon_offset_point = false;
+    // 3.5.6: the 32x32 polygon stipple, row 0 at the bottom; bit k of row r is
+    // the pixel with x mod 32 == k (unpacked from glPolygonStipple).
+    uint32_t polygon_stipple_pattern[32] = {
+        ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u,
+        ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u, ~0u};
+    // 3.3 (GL 1.4 glPointParameter): size clamp, fade threshold, distance attenuation.
+    float point_size_min = 0.0f;
+    float point_size_max = 64.0f;  // kMaxPointSize
+    float point_fade_threshold = 1.0f;
+    float point_distance_attenuation[3] = {1.0f, 0.0f, 0.0f};
 };
 
 struct FragmentOpsState {  // 4.1
+    // 4.1.4 alpha test
+    bool alpha_test = false;
+    GLenum alpha_func = GL_ALWAYS;
+    float alpha_ref = 0.0f;  // clamped to [0,1] at glAlphaFunc
+    // 4.1.5 stencil test (front and back share one state in GL 1.5)
+    bool stencil_test = false;
+    GLenum stencil_func = GL_ALWAYS;
+    GLint stencil_ref = 0;            // as given; clamped to [0, 2^s - 1] when used
+    GLuint stencil_value_mask = ~0u;  // all ones
+    GLenum stencil_fail = GL_KEEP, stencil_depth_fail = GL_KEEP, stencil_depth_pass = GL_KEEP;
+    GLuint stencil_writemask = ~0u;
+    GLint clear_stencil = 0;
+    // 4.1.7 blending (GL 1.4: separate factors; GL_ARB_imaging / 1.4: colour and equation)
+    bool blend = false;
+    GLenum blend_src_rgb = GL_ONE, blend_dst_rgb = GL_ZERO;
+    GLenum blend_src_alpha = GL_ONE, blend_dst_alpha = GL_ZERO;
+    GLenum blend_equation = GL_FUNC_ADD;
+    glm::vec4 blend_color{0, 0, 0, 0};
+    // 4.1.9 logic op
+    bool color_logic_op = false;
+    bool index_logic_op = false;
+    GLenum logic_op = GL_COPY;
     bool scissor_test = false;
     int scissor_x = 0, scissor_y = 0, scissor_w = 0, scissor_h = 0;
     bool depth_test = false;
@@ -125,6 +157,17 @@ struct FragmentOpsState {  // 4.1
     bool dither = true;
     GLenum draw_buffer = GL_FRONT;
     GLenum read_buffer = GL_FRONT;
+};
+
+// 3.10 fog.
+struct FogState {
+    bool enabled = false;
+    GLenum mode = GL_EXP;
+    float density = 1.0f;
+    float start = 0.0f, end = 1.0f;
+    glm::vec4 color{0, 0, 0, 0};
+    float index = 0.0f;
+    GLenum coord_src = GL_FRAGMENT_DEPTH;  // GL_FOG_COORDINATE_SOURCE (1.4)
 };
 
 struct PixelStoreState {
@@ -181,6 +224,8 @@ struct AttribStacks;  // glPushAttrib / glPushClientAttrib (api/attrib.cpp)
 // The current vertex attributes (2.7).
 struct CurrentAttribs {
     glm::vec4 color{1, 1, 1, 1};
+    glm::vec4 secondary_color{0, 0, 0, 1};  // 2.7 (1.4): GL_CURRENT_SECONDARY_COLOR
+    float fog_coord = 0.0f;                  // 2.7 (1.4): GL_CURRENT_FOG_COORDINATE
     glm::vec3 normal{0, 0, 1};
     glm::vec4 texcoord{0, 0, 0, 1};
     bool edge_flag = true;
@@ -190,6 +235,8 @@ struct CurrentAttribs {
 struct ImmVertex {
     glm::vec4 obj;
     glm::vec4 color;
+    glm::vec4 secondary_color;
+    float fog_coord;
     glm::vec3 normal;
     glm::vec4 texcoord;
     bool edge_flag;
@@ -201,6 +248,11 @@ enum DirtyBits : uint32_t {
     kDirtyLighting = 1u << 1,
     kDirtyRaster = 1u << 2,    // fragment ops, raster state, viewport
     kDirtyClip = 1u << 3,
+    kDirtyFragment = 1u << 4,  // 4.1 per-fragment operations (alpha, stencil, depth, blend, logic op, masks, scissor)
+    kDirtyFog = 1u << 5,       // 3.10 fog state and GL_FOG_HINT
+    kDirtyPoint = 1u << 6,     // point size, point parameters, point smooth
+    kDirtyLine = 1u << 7,      // line width, stipple, line smooth
+    kDirtyPolygon = 1u << 8,   // polygon stipple, polygon smooth
     kDirtyAll = 0xFFFFFFFFu,
 };
 
@@ -286,6 +338,7 @@ struct Context {
     FragmentOpsState frag;
     PixelStoreState pixel;
     HintState hints;
+    FogState fog;
     bool misc_enables[kMaxMiscEnables] = {};  // valid caps whose feature comes later (state/enables.cpp)
     RasterPosState raster_pos;
     VertexArrayState arrays;                      // client state
@@ -296,6 +349,7 @@ struct Context {
     Framebuffer* draw_fb = nullptr;  // owned by the window system binding
     bool double_buffered = false;
     bool has_depth_buffer = true;  // false: a visual / OSMesa context with 0 depth bits (4.1.5)
+    int stencil_bits = 0;          // 0 or 8: the stencil index lives in bits 24..31 of the depth word
     bool made_current_once = false;  // the viewport and scissor start at the first binding's size
     raster::Rasterizer rasterizer;
 

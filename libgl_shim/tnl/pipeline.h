@@ -25,8 +25,8 @@ struct TnlVertex {
 
 // A vertex as glVertex captures it: the position and the current attributes.
 inline ImmVertex capture_vertex(const Context& ctx, float x, float y, float z, float w) {
-    return ImmVertex{glm::vec4(x, y, z, w), ctx.current.color, ctx.current.normal, ctx.current.texcoord,
-                     ctx.current.edge_flag};
+    return ImmVertex{glm::vec4(x, y, z, w), ctx.current.color, ctx.current.secondary_color,
+                     ctx.current.fog_coord, ctx.current.normal, ctx.current.texcoord, ctx.current.edge_flag};
 }
 
 // 2.11.3: the eye-space normal (inverse transpose of the modelview's upper

@@ -54,7 +54,6 @@ inline uint32_t shader_color(const Prim& p, const BaryRow& b, float fx) {
     float var[raster::kMaxVaryings];
     for (int i = 0; i < n; ++i) var[i] = (p.var[i] + p1 * p.var[n + i]) + p2 * p.var[2 * n + i];
     float rgba[4] = {var[0], var[1], var[2], var[3]};
-    p.state->shade(p.state->shade_user, var, rgba);
     return pack_rgba(rgba);
 }
 
@@ -190,7 +189,9 @@ uint32_t row_sse2(const Prim& p, const Target& t, const float* fx, float fy, siz
 #endif
 
 template <DepthPath DP, bool ZW, ColorPath CP, ShadePath SP>
-void shade_block(const Prim& p, const Target& t, int bx, int by, uint64_t mask, FragTally& tally) {
+void shade_block(const Prim& p, const Target& t, FragBlock& blk, FragTally& tally) {
+    const int bx = blk.bx, by = blk.by;
+    uint64_t mask = blk.mask;
     alignas(16) float fx[8];
     const int dx0 = bx - p.ox;
     for (int k = 0; k < 8; ++k) fx[k] = float(dx0 + k);
@@ -266,7 +267,7 @@ KernelKey kernel_key(const raster::DrawState& s) {
     const uint8_t cm = s.color_mask & 0xFu;
     k.color = cm == 0xFu ? ColorPath::All : cm == 0 ? ColorPath::None : ColorPath::Partial;
     if (k.color == ColorPath::None) k.shade = ShadePath::Flat;
-    else if (s.shade) k.shade = ShadePath::Shader;
+    else if (s.shade || s.color_sum) k.shade = ShadePath::Shader;
     else k.shade = s.flat ? ShadePath::Flat : ShadePath::Smooth;
     return k;
 }

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "fragment/block.h"
 #include "raster/prim.h"
 
 namespace glshim::fragment {
@@ -27,8 +28,6 @@ struct KernelKey {
 constexpr int kNumDepthPaths = 5, kNumColorPaths = 3, kNumShadePaths = 3;
 constexpr int kNumKernels = kNumDepthPaths * 2 * kNumColorPaths * kNumShadePaths;
 
-using BlockFn = void (*)(const raster::Prim& p, const raster::Target& t, int bx, int by,
-                         uint64_t mask, raster::FragTally& tally);
 
 // The key a draw state calls for, in canonical form (features that cannot
 // matter are switched off: no depth write without depth test, no shading

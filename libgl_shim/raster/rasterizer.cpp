@@ -577,8 +577,12 @@ void Rasterizer::set_state(std::shared_ptr<const DrawState> s) { impl_->set_stat
 void Rasterizer::triangle(const Vertex& a, const Vertex& b, const Vertex& c, int provoking) {
     impl_->triangle(a, b, c, provoking);
 }
-void Rasterizer::line(const Vertex& a, const Vertex& b, int provoking) { impl_->line(a, b, provoking); }
+void Rasterizer::line(const Vertex& a, const Vertex& b, int provoking, bool) { impl_->line(a, b, provoking); }
 void Rasterizer::point(const Vertex& v) { impl_->point(v); }
+void Rasterizer::point(const Vertex& v, float) { impl_->point(v); }
+void Rasterizer::clear(const ClearRequest& q) {
+    impl_->clear(q.color, q.rgba, q.color_mask, q.depth, q.depth_value, q.scissor_test, q.sx, q.sy, q.sw, q.sh);
+}
 void Rasterizer::clear(bool color, uint32_t rgba, uint8_t color_mask, bool depth, uint32_t depth_value,
                        bool scissor_test, int sx, int sy, int sw, int sh) {
     impl_->clear(color, rgba, color_mask, depth, depth_value, scissor_test, sx, sy, sw, sh);

@@ -17,6 +17,17 @@ namespace glshim::raster {
 namespace {
 
 using fragment::BlockFn;
+using fragment::FragBlock;
+
+// Hands one block to the fragment routine.
+inline void run_block(const Prim& p, const Target& t, BlockFn fn, int bx, int by, uint64_t mask, FragTally& tally) {
+    static thread_local FragBlock blk;
+    blk.bx = bx;
+    blk.by = by;
+    blk.ncols = std::min(8, t.width - bx);
+    blk.mask = mask;
+    fn(p, t, blk, tally);
+}
 
 // Bits of the pixels of row [x0, x1) in a block starting at column bx.
 inline uint32_t column_bits(int bx, int x0, int x1) {
@@ -95,7 +106,7 @@ void rasterize_triangle(const Prim& p, const PixelRect& r, const Target& t, Bloc
                 uint64_t mask = rows & spread_columns(column_bits(bx, r.x0, r.x1));
                 for (int e = 0; e < 3 && mask; ++e)
                     if (partial & (1u << e)) mask &= edge_block_mask(p.edge[e], ev[e], p.small_edges);
-                if (mask) fn(p, t, bx, by, mask, tally);
+                if (mask) run_block(p, t, fn, bx, by, mask, tally);
             }
             for (int e = 0; e < 3; ++e) ev[e] += 8 * p.edge[e].a;
         }
@@ -107,7 +118,7 @@ void rasterize_rect(const Prim& p, const PixelRect& r, const Target& t, BlockFn 
     for (int by = r.y0 & ~7; by < r.y1; by += 8) {
         const uint64_t rows = row_bytes(by, r.y0, r.y1);
         for (int bx = r.x0 & ~7; bx < r.x1; bx += 8)
-            fn(p, t, bx, by, rows & spread_columns(column_bits(bx, r.x0, r.x1)), tally);
+            run_block(p, t, fn, bx, by, rows & spread_columns(column_bits(bx, r.x0, r.x1)), tally);
     }
 }
 
@@ -153,7 +164,7 @@ public:
     }
 
     void flush() {
-        for (int s = 0; s < n_; ++s) fn_(p_, t_, slots_[s].bx, slots_[s].by, slots_[s].mask, tally_);
+        for (int s = 0; s < n_; ++s) run_block(p_, t_, fn_, slots_[s].bx, slots_[s].by, slots_[s].mask, tally_);
         n_ = 0;
     }
 

@@ -97,7 +97,8 @@ void Context::validate() {
         s.color_mask = uint8_t((frag.color_mask[0] ? 1 : 0) | (frag.color_mask[1] ? 2 : 0) |
                                (frag.color_mask[2] ? 4 : 0) | (frag.color_mask[3] ? 8 : 0));
         s.flat = lighting.shade_model == GL_FLAT;
-        s.num_varyings = d.num_varyings;
+        s.layout = varying_layout(d.lighting.secondary, false, d.phong);
+        s.num_varyings = s.layout.count;
         // 3.5.x / GL_PERSPECTIVE_CORRECTION_HINT: GL_FASTEST (or GLSHIM_PRECISION=fast)
         // interpolates varyings linearly in screen space.
         s.perspective = !(hints.perspective_correction == GL_FASTEST || precision_setting() == 0);

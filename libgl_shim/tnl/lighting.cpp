@@ -344,19 +344,9 @@ void apply_color_material(Context& ctx) {
 }
 
 // ---------------------------------------------------------------- colour sum
-namespace {
-void color_sum(const void*, const float* var, float rgba[4]) {
-    rgba[0] = clamp01f(var[0] + var[4]);
-    rgba[1] = clamp01f(var[1] + var[5]);
-    rgba[2] = clamp01f(var[2] + var[6]);
-    rgba[3] = clamp01f(var[3]);
-}
-}  // namespace
-
+// 3.9: the secondary colour (var[4..6]) is added per fragment by the colour-sum stage.
 void setup_color_sum(raster::DrawState& s) {
-    s.shade = color_sum;
-    s.shade_user = nullptr;
-    s.shade_owner.reset();
+    s.color_sum = true;
 }
 
 }  // namespace glshim::tnl

@@ -12,5 +12,5 @@ struct LightingKey;
 void setup_phong(const Context& ctx, raster::DrawState& front, raster::DrawState& back);
 
 // The fragment shader instantiated for a lighting key (for tests).
-raster::ShadeFn phong_shader(const LightingKey& key);
+fragment::BlockShadeFn phong_shader(const LightingKey& key);
 }  // namespace glshim::tnl

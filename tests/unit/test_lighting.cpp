@@ -346,12 +346,9 @@ TEST_F(Lighting, SeparateSpecularColor) {
     EXPECT_TRUE(ctx().derived.lighting.secondary);
     EXPECT_EQ(ctx().derived.num_varyings, 8);
     ASSERT_TRUE(ctx().derived.draw_state[0]);
-    ASSERT_NE(ctx().derived.draw_state[0]->shade, nullptr);
-    float var[8] = {0.5f, 0.5f, 0.5f, 0.5f, 0.75f, 0.25f, 0.0f, 0.0f}, rgba[4];
-    ctx().derived.draw_state[0]->shade(ctx().derived.draw_state[0]->shade_user, var, rgba);
-    EXPECT_FLOAT_EQ(rgba[0], 1.0f);  // clamp(0.5 + 0.75)
-    EXPECT_FLOAT_EQ(rgba[1], 0.75f);
-    EXPECT_FLOAT_EQ(rgba[3], 0.5f);
+    // 3.9: the colour-sum stage adds the secondary colour at var[4..6] per fragment.
+    EXPECT_TRUE(ctx().derived.draw_state[0]->color_sum);
+    EXPECT_EQ(ctx().derived.draw_state[0]->layout.secondary, 4);
     // Flat shading: summed at the vertex.
     glShadeModel(GL_FLAT);
     r = light({0, 0, 1});
@@ -661,7 +658,7 @@ TEST_F(Lighting, PhongKeepsALitRoutineForRasterPos) {
     // run passes the current colour on; run_lit lights the vertex.
     Lit varyings = light({0, 0, 1}, {0, 0, 0, 1}, {0.1f, 0.2f, 0.3f, 0.4f});
     EXPECT_VEC4_NEAR(varyings.front, 0.1, 0.2, 0.3, 0.4, kEps);
-    glshim::ImmVertex in{{0, 0, 0, 1}, {0.1f, 0.2f, 0.3f, 0.4f}, {0, 0, 1}, {0, 0, 0, 1}, true};
+    glshim::ImmVertex in{{0, 0, 0, 1}, {0.1f, 0.2f, 0.3f, 0.4f}, {0, 0, 0, 1}, 0.0f, {0, 0, 1}, {0, 0, 0, 1}, true};
     glshim::tnl::TnlVertex out{};
     out.normal = glm::vec3(0, 0, 1);
     out.eye = glm::vec4(0, 0, 0, 1);

@@ -11,6 +11,7 @@
 #include <random>
 #include <vector>
 
+#include "fragment/block.h"
 #include "raster/raster.h"
 
 using glshim::Framebuffer;
@@ -432,12 +433,15 @@ namespace {
 struct ShadeUser {
     int calls = 0;
 };
-void shade_fn(const void* user, const float* var, float rgba[4]) {
-    ++const_cast<ShadeUser*>(static_cast<const ShadeUser*>(user))->calls;
-    rgba[0] = var[4];  // a varying beyond the colour
-    rgba[1] = var[1];
-    rgba[2] = 0.0f;
-    rgba[3] = 1.0f;
+void shade_fn(const void* user, glshim::fragment::FragBlock& b) {
+    for (uint64_t m = b.mask; m; m &= m - 1) {
+        const int l = __builtin_ctzll(m);
+        ++const_cast<ShadeUser*>(static_cast<const ShadeUser*>(user))->calls;
+        b.color[0][l] = b.var[4][l];  // a varying beyond the colour
+        b.color[1][l] = b.var[1][l];
+        b.color[2][l] = 0.0f;
+        b.color[3][l] = 1.0f;
+    }
 }
 }  // namespace
 

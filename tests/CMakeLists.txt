@@ -22,7 +22,8 @@ if(TARGET GL)
     unit/test_osmesa.cpp
     unit/test_errors.cpp
     unit/test_state.cpp
-    unit/test_threads.cpp)
+    unit/test_threads.cpp
+    unit/test_fragment_api.cpp)
   target_link_libraries(glshim_unit_foundation PRIVATE GL GTest::gtest GTest::gtest_main Threads::Threads
     ${CMAKE_DL_LIBS})
   target_compile_definitions(glshim_unit_foundation PRIVATE
@@ -42,7 +43,8 @@ if(TARGET GL)
     "osmesa:OSMesa.*:AllFormats/OSMesaFormats.*"
     "errors:Errors.*"
     "state_queries:State.*:StateQueries.*:ReadPixels.*"
-    "threads:Threads.*")
+    "threads:Threads.*"
+    "fragment_api:FragmentApi.*:FragmentApiOSMesa.*")
   foreach(_area IN LISTS _glshim_unit_areas)
     string(FIND "${_area}" ":" _colon)
     string(SUBSTRING "${_area}" 0 ${_colon} _name)
@@ -235,11 +237,16 @@ endif()
 # Label: unit.
 if(TARGET glshim_core)
   find_package(GTest REQUIRED)
-  add_executable(glshim_unit_raster unit/test_raster.cpp)
+  add_executable(glshim_unit_raster unit/test_raster.cpp unit/test_raster_aa.cpp)
   target_link_libraries(glshim_unit_raster PRIVATE glshim_core GTest::gtest GTest::gtest_main Threads::Threads
     ${CMAKE_DL_LIBS})
-  add_test(NAME unit.raster COMMAND glshim_unit_raster)
+  # test_raster_aa.cpp: antialiasing coverage (3.3.2, 3.4.3, 3.5.3), line
+  # stipple (3.4.2), per-vertex point sizes; its own area.
+  set(_glshim_raster_aa_filter "RasterAACoverage.*:RasterAAThreads.*:RasterStipple.*:RasterPointSize.*")
+  add_test(NAME unit.raster COMMAND glshim_unit_raster --gtest_filter=-${_glshim_raster_aa_filter})
   set_tests_properties(unit.raster PROPERTIES LABELS unit TIMEOUT 300)
+  add_test(NAME unit.raster_aa COMMAND glshim_unit_raster --gtest_filter=${_glshim_raster_aa_filter})
+  set_tests_properties(unit.raster_aa PROPERTIES LABELS unit TIMEOUT 300)
 endif()
 # ---------------------------------------------------------------------------
 

@@ -362,8 +362,9 @@ private:
         s.text = std::string(negative ? "-" : "") + std::string(t.text);
         if (t.kind == Tok::Number) {
             std::string_view text = t.text;
-            if (text.ends_with('f') || text.ends_with('F')) text.remove_suffix(1);
             bool hex = text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X');
+            // The C float suffix (1.0f); in 0x0F or 0xFF the F is a hex digit.
+            if (!hex && (text.ends_with('f') || text.ends_with('F'))) text.remove_suffix(1);
             if (hex || text.find_first_of(".eE") == std::string_view::npos) {
                 uint64_t u = 0;
                 auto [p, ec] = hex ? std::from_chars(text.data() + 2, text.data() + text.size(), u, 16)

@@ -113,7 +113,7 @@ void check_good_stream() {
         "@xfail 160x120 known reason\n"
         "glClearColor(0, 0.5, 1.0f, 1)   // trailing comment\n"
         "glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);\n"
-        "glColor4ub(255, 0x10, 0, GL_TRUE)\n"
+        "glColor4ub(0xFF, 0x10, 0, GL_TRUE)\n"  // the F of 0xFF is a digit, not the float suffix
         "glVertex3fv([1 -2.5, 3e1])\n"
         "glLoadMatrixd([1 0 0 0\n"
         "               0 1 0 0\n"

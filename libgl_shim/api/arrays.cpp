@@ -1,6 +1,7 @@
 // 2.8: vertex arrays (GL 1.1) — the array pointers and client-state enables,
 // glArrayElement / glDrawArrays / glDrawElements / glDrawRangeElements,
-// glInterleavedArrays (table 2.5) and glGetPointerv.
+// glInterleavedArrays (table 2.5) and glGetPointerv; GL 1.4's secondary colour
+// and fog coordinate arrays and glMultiDrawArrays / glMultiDrawElements.
 //
 // An element is transferred as the calls 2.8 says it stands for (edge flag,
 // texture coordinates, colour, normal, then the vertex), made through the
@@ -25,6 +26,8 @@ bool* client_array_flag(Context& ctx, GLenum cap) {
         case GL_INDEX_ARRAY: return &a.index.enabled;
         case GL_TEXTURE_COORD_ARRAY: return &a.texcoord.enabled;
         case GL_EDGE_FLAG_ARRAY: return &a.edge_flag.enabled;
+        case GL_SECONDARY_COLOR_ARRAY: return &a.secondary_color.enabled;
+        case GL_FOG_COORDINATE_ARRAY: return &a.fog_coord.enabled;
         default: return nullptr;
     }
 }
@@ -35,7 +38,10 @@ namespace {
 // converts its arguments (2.13 table 2.9 for colours and normals).
 struct Element {
     bool has_edge = false, has_tex = false, has_color = false, has_normal = false, has_vertex = false;
+    bool has_secondary = false, has_fog = false;
     GLboolean edge = GL_TRUE;
+    float secondary[3] = {0, 0, 0};
+    float fog = 0.0f;
     float tex[4] = {0, 0, 0, 1};
     float color[4] = {0, 0, 0, 1};
     float normal[3] = {0, 0, 0};
@@ -95,6 +101,16 @@ void fetch(const VertexArrayState& s, GLint i, Element& e) {
         const uint8_t* p = element_address(s.color, i, size_t(s.color.size * type_size(s.color.type)));
         for (int k = 0; k < s.color.size; ++k) e.color[k] = component(p, s.color.type, k, true);
     }
+    if (s.secondary_color.enabled && s.secondary_color.pointer) {  // GL 1.4: normalised like colours
+        e.has_secondary = true;
+        const uint8_t* p = element_address(s.secondary_color, i, size_t(3 * type_size(s.secondary_color.type)));
+        for (int k = 0; k < 3; ++k) e.secondary[k] = component(p, s.secondary_color.type, k, true);
+    }
+    if (s.fog_coord.enabled && s.fog_coord.pointer) {
+        e.has_fog = true;
+        e.fog = component(element_address(s.fog_coord, i, size_t(type_size(s.fog_coord.type))), s.fog_coord.type, 0,
+                          false);
+    }
     if (s.normal.enabled && s.normal.pointer) {
         e.has_normal = true;
         const uint8_t* p = element_address(s.normal, i, size_t(3 * type_size(s.normal.type)));
@@ -112,6 +128,8 @@ void issue(const Element& e) {
     if (e.has_edge) gl::glEdgeFlag(e.edge);
     if (e.has_tex) gl::glTexCoord4f(e.tex[0], e.tex[1], e.tex[2], e.tex[3]);
     if (e.has_color) gl::glColor4f(e.color[0], e.color[1], e.color[2], e.color[3]);
+    if (e.has_secondary) gl::glSecondaryColor3f(e.secondary[0], e.secondary[1], e.secondary[2]);
+    if (e.has_fog) gl::glFogCoordf(e.fog);
     if (e.has_normal) gl::glNormal3f(e.normal[0], e.normal[1], e.normal[2]);
     if (e.has_vertex) gl::glVertex4f(e.vertex[0], e.vertex[1], e.vertex[2], e.vertex[3]);
 }
@@ -122,6 +140,9 @@ void record_element(dlist::Compilation& c, const Element& e) {
     if (e.has_edge) record<Op::glEdgeFlag, &gl::glEdgeFlag>(c, e.edge);
     if (e.has_tex) record<Op::glTexCoord4f, &gl::glTexCoord4f>(c, e.tex[0], e.tex[1], e.tex[2], e.tex[3]);
     if (e.has_color) record<Op::glColor4f, &gl::glColor4f>(c, e.color[0], e.color[1], e.color[2], e.color[3]);
+    if (e.has_secondary)
+        record<Op::glSecondaryColor3f, &gl::glSecondaryColor3f>(c, e.secondary[0], e.secondary[1], e.secondary[2]);
+    if (e.has_fog) record<Op::glFogCoordf, &gl::glFogCoordf>(c, e.fog);
     if (e.has_normal) record<Op::glNormal3f, &gl::glNormal3f>(c, e.normal[0], e.normal[1], e.normal[2]);
     if (e.has_vertex) record<Op::glVertex4f, &gl::glVertex4f>(c, e.vertex[0], e.vertex[1], e.vertex[2], e.vertex[3]);
 }
@@ -222,6 +243,25 @@ void compile_draw_range_elements(dlist::Compilation& c, GLenum mode, GLuint star
     compile_draw_elements(c, mode, count, type, indices);
 }
 
+// GL 1.4 (GL 1.5 spec 2.8): MultiDraw* is the sequence of the draws it stands for.
+void compile_multi_draw_arrays(dlist::Compilation& c, GLenum mode, const GLint* first, const GLsizei* count,
+                               GLsizei drawcount) {
+    if (drawcount < 0 || (drawcount > 0 && (!first || !count))) {
+        dlist::record<Op::glDrawArrays, &gl::glDrawArrays>(c, mode, 0, drawcount < 0 ? drawcount : 0);
+        return;
+    }
+    for (GLsizei i = 0; i < drawcount; ++i) compile_draw_arrays(c, mode, first[i], count[i]);
+}
+
+void compile_multi_draw_elements(dlist::Compilation& c, GLenum mode, const GLsizei* count, GLenum type,
+                                 const void* const* indices, GLsizei drawcount) {
+    if (drawcount < 0 || (drawcount > 0 && (!count || !indices))) {
+        dlist::record<Op::glDrawArrays, &gl::glDrawArrays>(c, mode, 0, drawcount < 0 ? drawcount : 0);
+        return;
+    }
+    for (GLsizei i = 0; i < drawcount; ++i) compile_draw_elements(c, mode, count[i], type, indices[i]);
+}
+
 }  // namespace arrays
 
 // ---------------------------------------------------------------- entry points
@@ -301,6 +341,34 @@ void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
     set_array(ctx->arrays.edge_flag, 1, GL_UNSIGNED_BYTE, stride, ptr);
 }
 
+// GL 1.4 (GL 1.5 spec 2.8): the secondary colour array has three components.
+void GLAPIENTRY glSecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+    GLSHIM_CTX_OR_RETURN()
+    if (size != 3 || stride < 0) {
+        ctx->set_error(GL_INVALID_VALUE);
+        return;
+    }
+    if (type_size(type) == 0) {
+        ctx->set_error(GL_INVALID_ENUM);
+        return;
+    }
+    set_array(ctx->arrays.secondary_color, 3, type, stride, ptr);
+}
+
+// GL 1.4 (GL 1.5 spec 2.8, table 2.4): fog coordinates are FLOAT or DOUBLE.
+void GLAPIENTRY glFogCoordPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+    GLSHIM_CTX_OR_RETURN()
+    if (stride < 0) {
+        ctx->set_error(GL_INVALID_VALUE);
+        return;
+    }
+    if (type != GL_FLOAT && type != GL_DOUBLE) {
+        ctx->set_error(GL_INVALID_ENUM);
+        return;
+    }
+    set_array(ctx->arrays.fog_coord, 1, type, stride, ptr);
+}
+
 void GLAPIENTRY glEnableClientState(GLenum cap) {
     GLSHIM_CTX_OR_RETURN()
     bool* f = client_array_flag(*ctx, cap);
@@ -332,6 +400,8 @@ void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
         case GL_INDEX_ARRAY_POINTER: p = a.index.pointer; break;
         case GL_TEXTURE_COORD_ARRAY_POINTER: p = a.texcoord.pointer; break;
         case GL_EDGE_FLAG_ARRAY_POINTER: p = a.edge_flag.pointer; break;
+        case GL_SECONDARY_COLOR_ARRAY_POINTER: p = a.secondary_color.pointer; break;
+        case GL_FOG_COORDINATE_ARRAY_POINTER: p = a.fog_coord.pointer; break;
         case GL_FEEDBACK_BUFFER_POINTER: case GL_SELECTION_BUFFER_POINTER: p = nullptr; break;  // no feedback / selection yet
         default: ctx->set_error(GL_INVALID_ENUM); return;
     }
@@ -392,6 +462,27 @@ void GLAPIENTRY glDrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsiz
     glDrawElements(mode, count, type, indices);
 }
 
+// GL 1.4 (GL 1.5 spec 2.8): the draws one after another; a negative drawcount
+// is INVALID_VALUE (as a negative count of glDrawArrays).
+void GLAPIENTRY glMultiDrawArrays(GLenum mode, const GLint* first, const GLsizei* count, GLsizei drawcount) {
+    GLSHIM_CTX_OR_RETURN()
+    if (!check_draw(ctx, mode, drawcount)) return;
+    if (!first || !count) return;
+    for (GLsizei i = 0; i < drawcount; ++i) glDrawArrays(mode, first[i], count[i]);
+}
+
+void GLAPIENTRY glMultiDrawElements(GLenum mode, const GLsizei* count, GLenum type, const void* const* indices,
+                                    GLsizei drawcount) {
+    GLSHIM_CTX_OR_RETURN()
+    if (!check_draw(ctx, mode, drawcount)) return;
+    if (!valid_index_type(type)) {
+        ctx->set_error(GL_INVALID_ENUM);
+        return;
+    }
+    if (!count || !indices) return;
+    for (GLsizei i = 0; i < drawcount; ++i) glDrawElements(mode, count[i], type, indices[i]);
+}
+
 // 2.8, table 2.5: the 14 interleaved formats.
 void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
     GLSHIM_CTX_OR_RETURN()
@@ -430,6 +521,8 @@ void GLAPIENTRY glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid*
     VertexArrayState& a = ctx->arrays;
     a.edge_flag.enabled = false;
     a.index.enabled = false;
+    a.secondary_color.enabled = false;  // GL 1.4 arrays are not part of any format: disabled too
+    a.fog_coord.enabled = false;
     a.texcoord.enabled = L.et;
     if (L.et) set_array(a.texcoord, L.st, GL_FLOAT, str, p);
     a.color.enabled = L.ec;

@@ -25,6 +25,10 @@ void compile_draw_arrays(dlist::Compilation& c, GLenum mode, GLint first, GLsize
 void compile_draw_elements(dlist::Compilation& c, GLenum mode, GLsizei count, GLenum type, const GLvoid* indices);
 void compile_draw_range_elements(dlist::Compilation& c, GLenum mode, GLuint start, GLuint end, GLsizei count,
                                  GLenum type, const GLvoid* indices);
+void compile_multi_draw_arrays(dlist::Compilation& c, GLenum mode, const GLint* first, const GLsizei* count,
+                               GLsizei drawcount);
+void compile_multi_draw_elements(dlist::Compilation& c, GLenum mode, const GLsizei* count, GLenum type,
+                                 const void* const* indices, GLsizei drawcount);
 }  // namespace arrays
 
 }  // namespace glshim

@@ -17,8 +17,10 @@
 // While the calling thread's context compiles a display list, the call goes
 // through the display-list hook (dlist/hook.h: recorded, executed, or both, by
 // the rules of GL 1.5 spec 5.4); otherwise one TLS load and a branch.
+// Default visibility explicitly: GL/gl.h's GLAPI gives it to the GL 1.0-1.3
+// prototypes, but the later ones (glext.h) have no prototype here.
 #define GLSHIM_EXPORT_Y(ret, name, params, args)                                                  \
-    extern "C" ret GLAPIENTRY name params {                                                       \
+    extern "C" __attribute__((visibility("default"))) ret GLAPIENTRY name params {                \
         if (__builtin_expect(glshim::trace::active(), 0))                                         \
             return glshim::trace::Hook<glshim::Op::name, &glshim::gl::name>::call args;          \
         if (__builtin_expect(glshim::dlist::tls_compiling != nullptr, 0))                         \

@@ -54,6 +54,7 @@ enum class Family : uint8_t {
     TexGen,                // glTexGen*v, glGetTexGen*v
     ColorTableParameter,   // glColorTableParameter*v, glGetColorTableParameter*v
     ConvolutionParameter,  // glConvolutionParameter*v, glGetConvolutionParameter*v
+    PointParameter,        // glPointParameter*v (GL 1.4)
 };
 
 enum class Rule : uint8_t {
@@ -109,6 +110,7 @@ constexpr int pname_count(Family f, GLenum p) {
         case Family::LightModel: return p == GL_LIGHT_MODEL_AMBIENT ? 4 : 1;
         case Family::Fog: return p == GL_FOG_COLOR ? 4 : 1;
         case Family::TexEnv: return p == GL_TEXTURE_ENV_COLOR ? 4 : 1;
+        case Family::PointParameter: return p == GL_POINT_DISTANCE_ATTENUATION ? 3 : 1;
         case Family::TexParameter: return p == GL_TEXTURE_BORDER_COLOR ? 4 : 1;
         case Family::TexGen: return (p == GL_OBJECT_PLANE || p == GL_EYE_PLANE) ? 4 : 1;
         case Family::ColorTableParameter: return (p == GL_COLOR_TABLE_SCALE || p == GL_COLOR_TABLE_BIAS) ? 4 : 1;
@@ -347,6 +349,7 @@ constexpr PointerRule pointer_rule(std::string_view n, int index) {
         {"glTexGen", 1, Family::TexGen},
         {"glColorTableParameter", 1, Family::ColorTableParameter},
         {"glConvolutionParameter", 1, Family::ConvolutionParameter},
+        {"glPointParameter", 0, Family::PointParameter},
     };
     for (const PnameForm& f : forms) {
         if (is_vector_form(n, f.base)) return by_pname(f.pname_arg, f.family);

@@ -59,8 +59,16 @@ void set_raster_pos(Context* ctx, float x, float y, float z, float w) {
     rp.window.w = t.clip.w;
     rp.valid = true;
     rp.color = t.color[0];
-    rp.secondary_color = d.lighting.secondary ? t.secondary[0] : glm::vec4(0, 0, 0, 1);
-    rp.distance = glm::length(glm::vec3(t.eye));
+    // 2.13 / 3.9: the raster secondary colour as a vertex's: the current one
+    // (clamped) with lighting off, the specular sum with separate specular.
+    if (!ctx->lighting.enabled)
+        rp.secondary_color = glm::clamp(in.secondary_color, glm::vec4(0.0f), glm::vec4(1.0f));
+    else
+        rp.secondary_color = d.lighting.secondary ? t.secondary[0] : glm::vec4(0, 0, 0, 1);
+    // 2.13 (GL 1.4): the raster distance is the current fog coordinate with
+    // GL_FOG_COORDINATE_SOURCE = GL_FOG_COORDINATE, else the eye distance
+    // (the fog coordinate c of bitmap fragments, 3.10).
+    rp.distance = ctx->fog.coord_src == GL_FOG_COORDINATE ? in.fog_coord : glm::length(glm::vec3(t.eye));
     rp.texcoord = in.texcoord;
 }
 
@@ -75,7 +83,11 @@ std::shared_ptr<const raster::DrawState> bitmap_state(const std::shared_ptr<cons
         raster::DrawState s = from ? *from : raster::DrawState{};
         s.point_size = 1.0f;
         s.flat = true;
-        s.num_varyings = 4;
+        // Colour sum is done once on the raster colour; the fog value (3.10:
+        // c is the raster distance) is the only varying besides the colour.
+        s.color_sum = false;
+        s.layout = varying_layout(false, s.fog != fragment::FogMode::Off, false);
+        s.num_varyings = s.layout.count;
         s.shade = nullptr;
         s.shade_user = nullptr;
         s.shade_owner.reset();
@@ -99,7 +111,8 @@ void draw_bitmap(Context* ctx, GLsizei w, GLsizei h, GLfloat xorig, GLfloat yori
     const long y0 = long(std::floor(double(rp.window.y) - double(yorig)));
 
     glm::vec4 c = rp.color;
-    if (ctx->derived.lighting.secondary)  // 3.9: colour sum
+    const raster::DrawState* ds = ctx->derived.draw_state[0].get();
+    if (ds ? ds->color_sum : ctx->derived.lighting.secondary)  // 3.9: colour sum
         c = glm::clamp(c + glm::vec4(glm::vec3(rp.secondary_color), 0.0f), glm::vec4(0.0f), glm::vec4(1.0f));
     raster::Vertex v{};
     v.z = rp.window.z;
@@ -108,9 +121,14 @@ void draw_bitmap(Context* ctx, GLsizei w, GLsizei h, GLfloat xorig, GLfloat yori
     v.var[1] = c.g;
     v.var[2] = c.b;
     v.var[3] = c.a;
+    const std::shared_ptr<const raster::DrawState> bs = bitmap_state(ctx->derived.draw_state[0]);
+    if (bs->layout.fog >= 0)
+        v.var[bs->layout.fog] = bs->fog_per_vertex
+                                    ? tnl::fog_factor(bs->fog, bs->fog_density, bs->fog_start, bs->fog_end, rp.distance)
+                                    : rp.distance;
 
     raster::Rasterizer& r = ctx->rasterizer;
-    r.set_state(bitmap_state(ctx->derived.draw_state[0]));
+    r.set_state(bs);
     for (long j = 0; j < h; ++j) {
         const long y = y0 + j;
         if (y < 0 || y >= fb.height) continue;

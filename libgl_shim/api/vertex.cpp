@@ -32,7 +32,8 @@ void draw_batch(Context* ctx) {
         case GL_TRIANGLE_FAN: keep_first = 1; keep_last = 1; break;
         default: return;  // GL_LINE_LOOP, GL_POLYGON: closing edge / whole-polygon rules; drawn at glEnd
     }
-    tnl::draw(*ctx, ctx->prim_mode, imm.data(), draw_n);
+    tnl::draw(*ctx, ctx->prim_mode, imm.data(), draw_n, ctx->imm_batched);
+    ctx->imm_batched = true;  // what follows continues this primitive (line stipple, 3.4.2)
     // Carry over, in place: the fan centre stays at 0, then the strip's last vertices.
     for (int i = 0; i < keep_last; ++i) imm[size_t(keep_first + i)] = imm[size_t(n - keep_last + i)];
     imm.resize(size_t(keep_first + keep_last));
@@ -105,6 +106,41 @@ GLSHIM_COLOR(us, GLushort)
 GLSHIM_COLOR(ui, GLuint)
 #undef GLSHIM_COLOR
 
+// ---- GL 1.4 (GL 1.5 spec 2.7): glSecondaryColor3{b,s,i,f,d,ub,us,ui}[v], converted
+// like glColor (table 2.9). There is no four-component form; the alpha of the
+// current secondary colour stays 1, its initial value (table 6.5), and colour
+// sum (3.9) adds only R, G and B.
+#define GLSHIM_SECONDARY_COLOR(sfx, T)                                                                    \
+    void GLAPIENTRY glSecondaryColor3##sfx(T r, T g, T b) {                                               \
+        GLSHIM_CTX_OR_RETURN()                                                                            \
+        ctx->current.secondary_color = glm::vec4(int_to_float(r), int_to_float(g), int_to_float(b), 1.0f); \
+    }                                                                                                     \
+    void GLAPIENTRY glSecondaryColor3##sfx##v(const T* v) {                                               \
+        if (v) glSecondaryColor3##sfx(v[0], v[1], v[2]);                                                  \
+    }
+GLSHIM_SECONDARY_COLOR(b, GLbyte)
+GLSHIM_SECONDARY_COLOR(s, GLshort)
+GLSHIM_SECONDARY_COLOR(i, GLint)
+GLSHIM_SECONDARY_COLOR(f, GLfloat)
+GLSHIM_SECONDARY_COLOR(d, GLdouble)
+GLSHIM_SECONDARY_COLOR(ub, GLubyte)
+GLSHIM_SECONDARY_COLOR(us, GLushort)
+GLSHIM_SECONDARY_COLOR(ui, GLuint)
+#undef GLSHIM_SECONDARY_COLOR
+
+// ---- GL 1.4 (GL 1.5 spec 2.7): glFogCoord{f,d}[v], the current fog coordinate (3.10).
+void GLAPIENTRY glFogCoordf(GLfloat coord) {
+    GLSHIM_CTX_OR_RETURN()
+    ctx->current.fog_coord = coord;
+}
+void GLAPIENTRY glFogCoordd(GLdouble coord) { glFogCoordf(GLfloat(coord)); }
+void GLAPIENTRY glFogCoordfv(const GLfloat* coord) {
+    if (coord) glFogCoordf(coord[0]);
+}
+void GLAPIENTRY glFogCoorddv(const GLdouble* coord) {
+    if (coord) glFogCoordf(GLfloat(coord[0]));
+}
+
 // ---- glNormal3{b,s,i,f,d}[v]
 #define GLSHIM_NORMAL(sfx, T)                                                                        \
     void GLAPIENTRY glNormal3##sfx(T x, T y, T z) {                                                  \
@@ -165,6 +201,7 @@ void GLAPIENTRY glBegin(GLenum mode) {
     ctx->in_begin_end = true;
     ctx->prim_mode = mode;
     ctx->imm.clear();
+    ctx->imm_batched = false;
 }
 
 void GLAPIENTRY glEnd() {
@@ -174,7 +211,7 @@ void GLAPIENTRY glEnd() {
         return;
     }
     ctx->in_begin_end = false;
-    tnl::draw(*ctx, ctx->prim_mode, ctx->imm.data(), int(ctx->imm.size()));
+    tnl::draw(*ctx, ctx->prim_mode, ctx->imm.data(), int(ctx->imm.size()), ctx->imm_batched);
     ctx->imm.clear();
 }
 

@@ -43,7 +43,8 @@ constexpr ListKind list_kind(std::string_view n) {
         n == "glDisableClientState" || n == "glClientActiveTexture" || n == "glPushClientAttrib" ||
         n == "glPopClientAttrib")
         return ListKind::Immediate;  // client state
-    if (n == "glArrayElement" || n == "glDrawArrays" || n == "glDrawElements" || n == "glDrawRangeElements")
+    if (n == "glArrayElement" || n == "glDrawArrays" || n == "glDrawElements" || n == "glDrawRangeElements" ||
+        n == "glMultiDrawArrays" || n == "glMultiDrawElements")
         return ListKind::Dereferenced;
     if (n == "glTexImage1D" || n == "glTexImage2D" || n == "glTexImage3D" || n == "glColorTable" ||
         n == "glHistogram")
@@ -84,6 +85,10 @@ struct Hook<op, F> {
                     arrays::compile_draw_arrays(*c, p...);
                 else if constexpr (op == Op::glDrawElements)
                     arrays::compile_draw_elements(*c, p...);
+                else if constexpr (op == Op::glMultiDrawArrays)
+                    arrays::compile_multi_draw_arrays(*c, p...);
+                else if constexpr (op == Op::glMultiDrawElements)
+                    arrays::compile_multi_draw_elements(*c, p...);
                 else
                     arrays::compile_draw_range_elements(*c, p...);
             } else {

@@ -43,6 +43,7 @@ enum class Special : unsigned char {
     DrawElements,       // the same, with the indices inline
     DrawRangeElements,  // the same
     ArrayElement,       // the immediate-mode calls the element stands for
+    MultiDraw,          // glMultiDrawArrays / glMultiDrawElements: the draws they stand for (GL 1.4)
     Frame,              // as called, then a frame boundary (glFinish, glFlush)
     ReadPixels,         // as called; a comment when the parser could not allocate its output
 };
@@ -65,6 +66,7 @@ constexpr Special special(Op op) {
     if (n == "glDrawElements") return Special::DrawElements;
     if (n == "glDrawRangeElements") return Special::DrawRangeElements;
     if (n == "glArrayElement") return Special::ArrayElement;
+    if (n == "glMultiDrawArrays" || n == "glMultiDrawElements") return Special::MultiDraw;
     if (n == "glFinish" || n == "glFlush") return Special::Frame;
     if (n == "glReadPixels") return Special::ReadPixels;
     return Special::None;
@@ -210,6 +212,31 @@ struct Hook<op, F> {
             return run(p...);
         } else if constexpr (kind == Special::ArrayElement) {
             trace_array_element(ctx, p...);
+            return run(p...);
+        } else if constexpr (kind == Special::MultiDraw) {
+            // 2.8 (GL 1.4): written as the glDrawArrays / glDrawElements calls it makes.
+            const auto args = std::make_tuple(p...);
+            const GLenum mode = std::get<0>(args);
+            constexpr bool arrays_form = op == Op::glMultiDrawArrays;
+            const GLsizei drawcount = std::get<sizeof...(P) - 1>(args);
+            constexpr size_t second = arrays_form ? 2 : 3;  // first[] / indices[]
+            if (drawcount < 0 || !std::get<1>(args) || !std::get<second>(args)) {
+                std::lock_guard<std::mutex> lock(stream_mutex());
+                comment_locked(ctx, std::string(op_name(op)) + " with a negative drawcount or null arrays: not written");
+            } else {
+                for (GLsizei i = 0; i < drawcount; ++i) {
+                    if constexpr (arrays_form) {
+                        trace_draw_arrays(ctx, mode, std::get<1>(args)[i], std::get<2>(args)[i]);
+                    } else {
+                        const GLsizei count = std::get<1>(args)[i];
+                        const GLenum type = std::get<2>(args);
+                        const GLvoid* indices = std::get<3>(args)[i];
+                        std::string text;
+                        const bool ok = format_call<Op::glDrawElements>(text, ctx, mode, count, type, indices);
+                        trace_draw_elements(ctx, Op::glDrawElements, text, ok, count, type, indices, true);
+                    }
+                }
+            }
             return run(p...);
         } else if constexpr (kind == Special::ReadPixels) {
             std::string& text = scratch();

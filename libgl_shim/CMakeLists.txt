@@ -11,6 +11,15 @@ file(GLOB_RECURSE GLSHIM_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/trace/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/winsys/*.cpp)
 
+# The fragment stages, one source compiled per instruction set (fragment/routine.h):
+# the scalar reference without vectorisation, the SSE2 baseline, and AVX2.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fragment/stages_scalar.cpp PROPERTIES
+  COMPILE_OPTIONS "-O3;-fno-tree-vectorize;-fno-tree-slp-vectorize")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fragment/stages_sse2.cpp PROPERTIES
+  COMPILE_OPTIONS "-O3")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fragment/stages_avx2.cpp PROPERTIES
+  COMPILE_OPTIONS "-O3;-mavx2")
+
 # The core as an object library so unit tests can link the internals directly.
 add_library(glshim_core OBJECT ${GLSHIM_SOURCES})
 target_include_directories(glshim_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${GLM_INCLUDE_DIR})

@@ -9,6 +9,7 @@
 // new state belongs in the group its state table names.
 #include "api/attrib.h"
 
+#include <cstring>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -28,6 +29,7 @@ struct AttribFrame {
     RasterizationState rast;
     LightingState lighting;
     FragmentOpsState frag;
+    FogState fog;
     HintState hints;
     ViewportState viewport;
     GLenum matrix_mode = GL_MODELVIEW;
@@ -67,7 +69,7 @@ GLbitfield cap_groups(GLenum cap) {
         case GL_CULL_FACE: case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE: case GL_POLYGON_OFFSET_FILL:
         case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
             return GL_POLYGON_BIT;
-        case GL_FOG: return GL_FOG_BIT;
+        case GL_FOG: case GL_COLOR_SUM: return GL_FOG_BIT;  // table 6.13 (1.4): COLOR_SUM is fog/enable
         case GL_DEPTH_TEST: return GL_DEPTH_BUFFER_BIT;
         case GL_STENCIL_TEST: return GL_STENCIL_BUFFER_BIT;
         case GL_SCISSOR_TEST: return GL_SCISSOR_BIT;
@@ -94,9 +96,11 @@ void save(Context& ctx, AttribFrame& f) {
         f.current = ctx.current;
         f.raster_pos = ctx.raster_pos;
     }
-    if (m & (GL_POINT_BIT | GL_LINE_BIT | GL_POLYGON_BIT)) f.rast = ctx.rast;
+    if (m & (GL_POINT_BIT | GL_LINE_BIT | GL_POLYGON_BIT | GL_POLYGON_STIPPLE_BIT)) f.rast = ctx.rast;
     if (m & GL_LIGHTING_BIT) f.lighting = ctx.lighting;
-    if (m & (GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT | GL_SCISSOR_BIT | GL_PIXEL_MODE_BIT)) f.frag = ctx.frag;
+    if (m & (GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_SCISSOR_BIT | GL_PIXEL_MODE_BIT))
+        f.frag = ctx.frag;
+    if (m & GL_FOG_BIT) f.fog = ctx.fog;
     if (m & GL_HINT_BIT) f.hints = ctx.hints;
     if (m & GL_VIEWPORT_BIT) f.viewport = ctx.viewport;
     if (m & GL_TRANSFORM_BIT) {
@@ -112,7 +116,13 @@ void restore(Context& ctx, const AttribFrame& f) {
         ctx.current = f.current;
         ctx.raster_pos = f.raster_pos;
     }
-    if (m & GL_POINT_BIT) ctx.rast.point_size = f.rast.point_size;
+    if (m & GL_POINT_BIT) {  // table 6.12, with the GL 1.4 point parameters (3.3)
+        ctx.rast.point_size = f.rast.point_size;
+        ctx.rast.point_size_min = f.rast.point_size_min;
+        ctx.rast.point_size_max = f.rast.point_size_max;
+        ctx.rast.point_fade_threshold = f.rast.point_fade_threshold;
+        for (int i = 0; i < 3; ++i) ctx.rast.point_distance_attenuation[i] = f.rast.point_distance_attenuation[i];
+    }
     if (m & GL_LINE_BIT) {
         ctx.rast.line_width = f.rast.line_width;
         ctx.rast.line_stipple_factor = f.rast.line_stipple_factor;
@@ -126,13 +136,25 @@ void restore(Context& ctx, const AttribFrame& f) {
         ctx.rast.polygon_offset_factor = f.rast.polygon_offset_factor;
         ctx.rast.polygon_offset_units = f.rast.polygon_offset_units;
     }
+    if (m & GL_POLYGON_STIPPLE_BIT)
+        std::memcpy(ctx.rast.polygon_stipple_pattern, f.rast.polygon_stipple_pattern,
+                    sizeof ctx.rast.polygon_stipple_pattern);
     if (m & GL_LIGHTING_BIT) ctx.lighting = f.lighting;
     if (m & GL_DEPTH_BUFFER_BIT) {
         ctx.frag.depth_func = f.frag.depth_func;
         ctx.frag.depth_mask = f.frag.depth_mask;
         ctx.frag.clear_depth = f.frag.clear_depth;
     }
-    if (m & GL_COLOR_BUFFER_BIT) {
+    if (m & GL_COLOR_BUFFER_BIT) {  // table 6.20 (the enables: alpha test, blend, logic op, dither)
+        ctx.frag.alpha_func = f.frag.alpha_func;
+        ctx.frag.alpha_ref = f.frag.alpha_ref;
+        ctx.frag.blend_src_rgb = f.frag.blend_src_rgb;
+        ctx.frag.blend_dst_rgb = f.frag.blend_dst_rgb;
+        ctx.frag.blend_src_alpha = f.frag.blend_src_alpha;
+        ctx.frag.blend_dst_alpha = f.frag.blend_dst_alpha;
+        ctx.frag.blend_equation = f.frag.blend_equation;
+        ctx.frag.blend_color = f.frag.blend_color;
+        ctx.frag.logic_op = f.frag.logic_op;
         for (int i = 0; i < 4; ++i) ctx.frag.color_mask[i] = f.frag.color_mask[i];
         ctx.frag.clear_color = f.frag.clear_color;
         if (ctx.frag.draw_buffer != f.frag.draw_buffer) {
@@ -140,6 +162,17 @@ void restore(Context& ctx, const AttribFrame& f) {
             if (ctx.draw_buffer_changed) ctx.draw_buffer_changed(ctx);  // GLX: bind front or back
         }
     }
+    if (m & GL_STENCIL_BUFFER_BIT) {  // tables 6.17 and 6.20 (the enable: stencil test)
+        ctx.frag.stencil_func = f.frag.stencil_func;
+        ctx.frag.stencil_ref = f.frag.stencil_ref;
+        ctx.frag.stencil_value_mask = f.frag.stencil_value_mask;
+        ctx.frag.stencil_fail = f.frag.stencil_fail;
+        ctx.frag.stencil_depth_fail = f.frag.stencil_depth_fail;
+        ctx.frag.stencil_depth_pass = f.frag.stencil_depth_pass;
+        ctx.frag.stencil_writemask = f.frag.stencil_writemask;
+        ctx.frag.clear_stencil = f.frag.clear_stencil;
+    }
+    if (m & GL_FOG_BIT) ctx.fog = f.fog;  // table 6.13, the enables (FOG, COLOR_SUM) with it
     if (m & GL_PIXEL_MODE_BIT) ctx.frag.read_buffer = f.frag.read_buffer;
     if (m & GL_SCISSOR_BIT) {
         ctx.frag.scissor_x = f.frag.scissor_x;
@@ -154,9 +187,11 @@ void restore(Context& ctx, const AttribFrame& f) {
         for (int i = 0; i < kMaxClipPlanes; ++i) ctx.clip_plane[i] = f.clip_plane[i];
     }
     if (m & GL_LIST_BIT) ctx.lists.base = f.list_base;
-    // GL_POLYGON_STIPPLE_BIT, GL_FOG_BIT, GL_ACCUM_BUFFER_BIT, GL_STENCIL_BUFFER_BIT,
-    // GL_EVAL_BIT, GL_TEXTURE_BIT, GL_MULTISAMPLE_BIT: only their enables exist so far.
+    // GL_ACCUM_BUFFER_BIT, GL_EVAL_BIT, GL_TEXTURE_BIT, GL_MULTISAMPLE_BIT: only
+    // their enables exist so far.
     for (const auto& [cap, on] : f.caps) *enable_flag(ctx, cap) = on;
+    // Every restored group's dirty bits (kDirtyFragment, kDirtyFog, kDirtyPoint,
+    // kDirtyLine, kDirtyPolygon, ...) and the rest: a pop is rare enough.
     ctx.dirty = kDirtyAll;
 }
 

@@ -1,6 +1,7 @@
 // 4.2.3 glClear, 4.3.2 glReadPixels, 5.5 glFlush / glFinish.
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "api/api_util.h"
 #include "state/stats.h"
@@ -29,12 +30,25 @@ void GLAPIENTRY glClear(GLbitfield mask) {
                     (to8(f.clear_color.a) << 24);
     uint8_t cmask = uint8_t((f.color_mask[0] ? 1 : 0) | (f.color_mask[1] ? 2 : 0) | (f.color_mask[2] ? 4 : 0) |
                             (f.color_mask[3] ? 8 : 0));
-    bool color = (mask & GL_COLOR_BUFFER_BIT) && cmask;
-    bool depth = (mask & GL_DEPTH_BUFFER_BIT) && f.depth_mask && ctx->has_depth_buffer;
-    if (!color && !depth) return;
-    uint32_t dval = uint32_t(std::llround(clampd01(f.clear_depth) * double(kDepthMax)));
-    ctx->rasterizer.clear(color, rgba, cmask, depth, dval, f.scissor_test, f.scissor_x, f.scissor_y, f.scissor_w,
-                          f.scissor_h);
+    raster::Rasterizer::ClearRequest q;
+    q.color = (mask & GL_COLOR_BUFFER_BIT) && cmask;
+    q.rgba = rgba;
+    q.color_mask = cmask;
+    q.depth = (mask & GL_DEPTH_BUFFER_BIT) && f.depth_mask && ctx->has_depth_buffer;
+    q.depth_value = uint32_t(std::llround(clampd01(f.clear_depth) * double(kDepthMax)));
+    // 4.2.3: the stencil clear value masked to the s bitplanes, written
+    // through the stencil write mask (4.2.2).
+    const uint8_t smask = uint8_t(f.stencil_writemask & 0xFFu);
+    q.stencil = (mask & GL_STENCIL_BUFFER_BIT) && ctx->stencil_bits > 0 && smask != 0;
+    q.stencil_value = uint8_t(uint32_t(f.clear_stencil) & 0xFFu);
+    q.stencil_mask = smask;
+    if (!q.color && !q.depth && !q.stencil) return;
+    q.scissor_test = f.scissor_test;
+    q.sx = f.scissor_x;
+    q.sy = f.scissor_y;
+    q.sw = f.scissor_w;
+    q.sh = f.scissor_h;
+    ctx->rasterizer.clear(q);
 }
 
 void GLAPIENTRY glFlush() {
@@ -87,6 +101,79 @@ void store(GLenum type, void* dst, float c) {
     }
 }
 
+// 4.3.2: glReadPixels(GL_STENCIL_INDEX): the stencil indices (bits 24..31
+// of the depth words), masked by table 4.8 for the integer types (all of an
+// 8-bit index fits every type but GL_BYTE, which keeps 7 bits), converted to
+// float as they are, or packed one bit per index for GL_BITMAP (bit 0 of
+// each index, 4.3.2 / 3.6.4 with the pack layout). There is no pixel-transfer
+// state yet (glPixelTransfer: INDEX_SHIFT / INDEX_OFFSET, MAP_STENCIL), so
+// the indices are read as stored.
+void read_stencil(Context& ctx, GLint x, GLint y, GLsizei width, GLsizei height, GLenum type, GLvoid* pixels) {
+    int ts = 0;
+    switch (type) {
+        case GL_BITMAP: break;
+        case GL_UNSIGNED_BYTE: case GL_BYTE: ts = 1; break;
+        case GL_UNSIGNED_SHORT: case GL_SHORT: ts = 2; break;
+        case GL_UNSIGNED_INT: case GL_INT: case GL_FLOAT: ts = 4; break;
+        default: ctx.set_error(GL_INVALID_ENUM); return;
+    }
+    if (ctx.stencil_bits == 0) {
+        ctx.set_error(GL_INVALID_OPERATION);  // 4.3.2: no stencil buffer to read
+        return;
+    }
+    if (!pixels || width == 0 || height == 0 || !ctx.draw_fb) return;
+    flush_rendering(ctx);
+    ReadBufferScope source(ctx, true);  // the drawable's one depth / stencil buffer
+    const Framebuffer& fb = source.fb();
+    const PixelStoreState& ps = ctx.pixel;
+    const size_t a = size_t(ps.pack_alignment);
+    const size_t l = size_t(ps.pack_row_length > 0 ? ps.pack_row_length : width);
+    const size_t skip_rows = size_t(ps.pack_skip_rows), skip_pixels = size_t(ps.pack_skip_pixels);
+    uint8_t* out = static_cast<uint8_t*>(pixels);
+    if (type == GL_BITMAP) {
+        const size_t row_bytes = a * ((l + 8 * a - 1) / (8 * a));
+        for (int j = 0; j < height; ++j) {
+            const int fy = y + j;
+            if (fy < 0 || fy >= fb.height) continue;  // outside the window: undefined, left untouched
+            for (int i = 0; i < width; ++i) {
+                const int fx = x + i;
+                if (fx < 0 || fx >= fb.width) continue;
+                const uint32_t s = fb.depth[size_t(fy) * size_t(fb.width) + size_t(fx)] >> kStencilShift;
+                const size_t bit = skip_pixels + size_t(i);
+                uint8_t& byte = out[(skip_rows + size_t(j)) * row_bytes + bit / 8];
+                const uint8_t m = uint8_t(ps.pack_lsb_first ? (1u << (bit % 8)) : (0x80u >> (bit % 8)));
+                byte = uint8_t((s & 1u) ? (byte | m) : (byte & ~m));
+            }
+        }
+        return;
+    }
+    size_t row_bytes = l * size_t(ts);
+    if (size_t(ts) < a) row_bytes = (row_bytes + a - 1) / a * a;
+    for (int j = 0; j < height; ++j) {
+        const int fy = y + j;
+        if (fy < 0 || fy >= fb.height) continue;
+        uint8_t* row = out + (skip_rows + size_t(j)) * row_bytes + skip_pixels * size_t(ts);
+        for (int i = 0; i < width; ++i) {
+            const int fx = x + i;
+            if (fx < 0 || fx >= fb.width) continue;
+            const uint32_t s = fb.depth[size_t(fy) * size_t(fb.width) + size_t(fx)] >> kStencilShift;
+            uint8_t* dst = row + size_t(i) * size_t(ts);
+            switch (type) {
+                case GL_UNSIGNED_BYTE: *dst = GLubyte(s); break;
+                case GL_BYTE: *reinterpret_cast<GLbyte*>(dst) = GLbyte(s & 0x7Fu); break;  // table 4.8: 2^7 - 1
+                case GL_UNSIGNED_SHORT: { const GLushort v = GLushort(s); std::memcpy(dst, &v, 2); break; }
+                case GL_SHORT: { const GLshort v = GLshort(s); std::memcpy(dst, &v, 2); break; }
+                case GL_UNSIGNED_INT: { const GLuint v = s; std::memcpy(dst, &v, 4); break; }
+                case GL_INT: { const GLint v = GLint(s); std::memcpy(dst, &v, 4); break; }
+                case GL_FLOAT: { const GLfloat v = GLfloat(s); std::memcpy(dst, &v, 4); break; }
+                default: break;
+            }
+            if (ps.pack_swap_bytes && ts > 1)
+                for (int k = 0; k < ts / 2; ++k) std::swap(dst[k], dst[ts - 1 - k]);
+        }
+    }
+}
+
 }  // namespace
 
 void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
@@ -100,10 +187,12 @@ void GLAPIENTRY glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GL
         ctx->set_error(GL_INVALID_OPERATION);  // 4.3.2: no depth buffer to read
         return;
     }
-    if (format == GL_COLOR_INDEX || format == GL_STENCIL_INDEX) {
-        ctx->set_error(components(format) == 0 && format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX
-                           ? GL_INVALID_ENUM
-                           : GL_INVALID_OPERATION);  // no colour-index buffer, no stencil buffer
+    if (format == GL_STENCIL_INDEX) {
+        read_stencil(*ctx, x, y, width, height, type, pixels);
+        return;
+    }
+    if (format == GL_COLOR_INDEX) {
+        ctx->set_error(GL_INVALID_OPERATION);  // 4.3.2: no colour-index buffer in an RGBA context
         return;
     }
     int nc = components(format);

@@ -116,11 +116,42 @@ bool query(Context& c, GLenum pname, Values& out) {
             out.kind = Kind::Bool;
             for (bool b : c.frag.color_mask) out.add(b);
             return true;
+        // 4.1.4 alpha test: the reference reads as an integer like a colour component (6.1.2)
+        case GL_ALPHA_TEST_FUNC: return ints({double(c.frag.alpha_func)});
+        case GL_ALPHA_TEST_REF:
+            out.kind = Kind::Color;
+            out.add(c.frag.alpha_ref);
+            return true;
+        // 4.1.5 stencil: the masks are unsigned integers, not colours (6.1.2: a
+        // value beyond the GLint range reads as the nearest one)
+        case GL_STENCIL_FUNC: return ints({double(c.frag.stencil_func)});
+        case GL_STENCIL_VALUE_MASK: return ints({double(c.frag.stencil_value_mask)});
+        case GL_STENCIL_REF: {
+            // 4.1.5: ref is clamped to [0, 2^s - 1] (s = 0 without a stencil buffer)
+            const double top = double((1u << c.stencil_bits) - 1u);
+            const double r = double(c.frag.stencil_ref);
+            return ints({r < 0 ? 0.0 : (r > top ? top : r)});
+        }
+        case GL_STENCIL_FAIL: return ints({double(c.frag.stencil_fail)});
+        case GL_STENCIL_PASS_DEPTH_FAIL: return ints({double(c.frag.stencil_depth_fail)});
+        case GL_STENCIL_PASS_DEPTH_PASS: return ints({double(c.frag.stencil_depth_pass)});
+        case GL_STENCIL_WRITEMASK: return ints({double(c.frag.stencil_writemask)});
+        case GL_STENCIL_CLEAR_VALUE: return ints({double(c.frag.clear_stencil)});
+        // 4.1.7 blending (GL 1.4: BLEND_SRC / BLEND_DST are the RGB factors)
+        case GL_BLEND_SRC: case GL_BLEND_SRC_RGB: return ints({double(c.frag.blend_src_rgb)});
+        case GL_BLEND_DST: case GL_BLEND_DST_RGB: return ints({double(c.frag.blend_dst_rgb)});
+        case GL_BLEND_SRC_ALPHA: return ints({double(c.frag.blend_src_alpha)});
+        case GL_BLEND_DST_ALPHA: return ints({double(c.frag.blend_dst_alpha)});
+        case GL_BLEND_EQUATION: return ints({double(c.frag.blend_equation)});
+        case GL_BLEND_COLOR: return color(c.frag.blend_color);
+        // 4.1.8 logic op
+        case GL_LOGIC_OP_MODE: return ints({double(c.frag.logic_op)});
         case GL_DRAW_BUFFER: return ints({double(c.frag.draw_buffer)});
         case GL_READ_BUFFER: return ints({double(c.frag.read_buffer)});
         case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS: return ints({8});
-        case GL_DEPTH_BITS: return ints({c.has_depth_buffer ? 24 : 0});
-        case GL_STENCIL_BITS: case GL_INDEX_BITS: case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS:
+        case GL_DEPTH_BITS: return ints({c.has_depth_buffer ? 24.0 : 0.0});
+        case GL_STENCIL_BITS: return ints({double(c.stencil_bits)});
+        case GL_INDEX_BITS: case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS:
         case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS: case GL_AUX_BUFFERS:
             return ints({0});
         case GL_SUBPIXEL_BITS: return ints({kSubpixelBits});
@@ -129,6 +160,14 @@ bool query(Context& c, GLenum pname, Values& out) {
         case GL_DOUBLEBUFFER: return boolean(c.double_buffered);
         case GL_STEREO: return boolean(false);
         case GL_RENDER_MODE: return ints({GL_RENDER});
+        // 3.10 fog
+        case GL_FOG_MODE: return ints({double(c.fog.mode)});
+        case GL_FOG_DENSITY: return floats({c.fog.density});
+        case GL_FOG_START: return floats({c.fog.start});
+        case GL_FOG_END: return floats({c.fog.end});
+        case GL_FOG_COLOR: return color(c.fog.color);
+        case GL_FOG_INDEX: return floats({c.fog.index});
+        case GL_FOG_COORDINATE_SOURCE: return ints({double(c.fog.coord_src)});
         // lighting
         case GL_LIGHT_MODEL_AMBIENT: return color(c.lighting.model_ambient);
         case GL_LIGHT_MODEL_LOCAL_VIEWER: return boolean(c.lighting.local_viewer);

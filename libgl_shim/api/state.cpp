@@ -116,6 +116,7 @@ void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern) {
     GLSHIM_OUTSIDE_BEGIN_END()
     ctx->rast.line_stipple_factor = std::clamp(factor, 1, 256);
     ctx->rast.line_stipple_pattern = pattern;
+    ctx->dirty |= kDirtyLine | kDirtyRaster;
 }
 
 void GLAPIENTRY glDepthFunc(GLenum func) {
@@ -125,13 +126,13 @@ void GLAPIENTRY glDepthFunc(GLenum func) {
         return;
     }
     ctx->frag.depth_func = func;
-    ctx->dirty |= kDirtyRaster;
+    ctx->dirty |= kDirtyRaster | kDirtyFragment;
 }
 
 void GLAPIENTRY glDepthMask(GLboolean flag) {
     GLSHIM_OUTSIDE_BEGIN_END()
     ctx->frag.depth_mask = flag != GL_FALSE;
-    ctx->dirty |= kDirtyRaster;
+    ctx->dirty |= kDirtyRaster | kDirtyFragment;
 }
 
 void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
@@ -140,7 +141,7 @@ void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) 
     ctx->frag.color_mask[1] = g != GL_FALSE;
     ctx->frag.color_mask[2] = b != GL_FALSE;
     ctx->frag.color_mask[3] = a != GL_FALSE;
-    ctx->dirty |= kDirtyRaster;
+    ctx->dirty |= kDirtyRaster | kDirtyFragment;
 }
 
 void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
@@ -163,7 +164,7 @@ void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei w, GLsizei h) {
     ctx->frag.scissor_y = y;
     ctx->frag.scissor_w = w;
     ctx->frag.scissor_h = h;
-    ctx->dirty |= kDirtyRaster;
+    ctx->dirty |= kDirtyRaster | kDirtyFragment;
 }
 
 // 2.12: the plane is transformed to eye coordinates by the inverse of the
@@ -206,7 +207,7 @@ void GLAPIENTRY glHint(GLenum target, GLenum mode) {
         case GL_POINT_SMOOTH_HINT: ctx->hints.point_smooth = mode; break;
         case GL_LINE_SMOOTH_HINT: ctx->hints.line_smooth = mode; break;
         case GL_POLYGON_SMOOTH_HINT: ctx->hints.polygon_smooth = mode; break;
-        case GL_FOG_HINT: ctx->hints.fog = mode; break;
+        case GL_FOG_HINT: ctx->hints.fog = mode; ctx->dirty |= kDirtyFog; break;  // 3.10: per vertex or per fragment
         case GL_PHONG_HINT_WIN: ctx->hints.phong = mode; break;
         default: ctx->set_error(GL_INVALID_ENUM); return;
     }

@@ -6,6 +6,13 @@
 #include <cstdint>
 
 #include "raster/raster.h"
+#include "raster/smooth_shape.h"  // line stipple, antialiasing (raster/smooth.h)
+
+namespace glshim::fragment {
+struct FragBlock;
+struct FragmentRoutine;
+struct FragmentParams;
+}
 
 namespace glshim::raster {
 
@@ -66,42 +73,15 @@ struct LineCoverage {
     // Whether the band's side with the smaller v includes centres lying on
     // it; the band holds exactly `width` indices, so that also fixes the other side.
     bool lower_inclusive = true;
+    LineStipple stipple;        // 3.4.2 (raster/smooth_shape.h)
 };
 
 struct ClearParams {
-    bool color = false, depth = false;
+    bool color = false;
     uint32_t rgba = 0;
-    uint32_t color_write_mask = 0;  // bits of the pixel word that are replaced
-    uint32_t depth_value = 0;
-};
-
-enum class PrimKind : uint8_t { Triangle, Line, Point, Clear };
-constexpr int kNumPrimKinds = 4;
-
-struct Prim {
-    PrimKind kind = PrimKind::Triangle;
-    bool small_edges = true;  // edge deltas < 2^26: 32-bit block masks are exact
-    uint16_t kernel = 0;      // index into the kernel table (fragment/kernels.h)
-    int nvar = 4;             // varyings interpolated (shader path)
-    const DrawState* state = nullptr;
-    PixelRect box;            // covered pixels lie here; clamped to framebuffer and scissor
-    int ox = 0, oy = 0;       // origin pixel of the planes
-    Plane z;                  // window z
-    // Perspective-correct barycentrics: p1 = q1 / s, p2 = q2 / s (3.5.1,
-    // equation 3.4). With perspective off: s = 1, q1, q2 the screen-space ones.
-    Plane s, q1, q2;
-    uint32_t flat_rgba = 0;          // flat shading: the provoking vertex's colour
-    uint32_t color_write_mask = ~0u; // from DrawState::color_mask
-    union {
-        EdgeFunction edge[3];
-        LineCoverage line;
-        ClearParams clear;
-    };
-    // var value = (v0 + p1 * d1) + p2 * d2; v0 at var[0..nvar), d1 at
-    // var[nvar..2 nvar), d2 at var[2 nvar..3 nvar).
-    float var[3 * kMaxVaryings];
-
-    Prim() : edge{} {}
+    uint32_t color_write_mask = 0;     // bits of the pixel word that are replaced
+    uint32_t depth_stencil_mask = 0;   // bits of the depth word replaced (depth 0..23, stencil 24..31)
+    uint32_t depth_stencil_value = 0;
 };
 
 // The framebuffer as the workers see it.
@@ -115,6 +95,41 @@ struct Target {
 struct FragTally {
     uint64_t tested = 0;  // fragments that reached the fragment operations
     uint64_t passed = 0;  // fragments that passed every test
+};
+
+enum class PrimKind : uint8_t { Triangle, Line, Point, Clear };
+constexpr int kNumPrimKinds = 4;
+
+struct Prim {
+    PrimKind kind = PrimKind::Triangle;
+    bool small_edges = true;  // edge deltas < 2^26: 32-bit block masks are exact
+    bool affine = false;      // s is constant 1 (equal w, or no perspective): p1 = q1, p2 = q2
+    bool coverage = false;    // antialiased: FragBlock::coverage holds each fragment's coverage
+    const fragment::FragmentRoutine* routine = nullptr;  // the fragment routine of the state's key
+    const fragment::FragmentParams* params = nullptr;    // its parameters
+    int nvar = 4;             // varyings interpolated (shader path)
+    const DrawState* state = nullptr;
+    PixelRect box;            // covered pixels lie here; clamped to framebuffer and scissor
+    int ox = 0, oy = 0;       // origin (anchor) pixel of the planes
+    // Window depth in 24-bit units: z0 + floor(z(i, j) + 1/2), see setup.cpp.
+    int32_t z0 = 0;
+    Plane z;
+    // Perspective-correct barycentrics: p1 = q1 / s, p2 = q2 / s (3.5.1,
+    // equation 3.4). With perspective off: s = 1, q1, q2 the screen-space ones.
+    Plane s, q1, q2;
+    uint32_t flat_rgba = 0;          // flat shading: the provoking vertex's colour
+    uint32_t color_write_mask = ~0u; // from DrawState::color_mask
+    union {
+        EdgeFunction edge[3];
+        LineCoverage line;
+        SmoothShape smooth;     // coverage: antialiased point, line or polygon (raster/smooth.h)
+        ClearParams clear;
+    };
+    // var value = (v0 + p1 * d1) + p2 * d2; v0 at var[0..nvar), d1 at
+    // var[nvar..2 nvar), d2 at var[2 nvar..3 nvar).
+    float var[3 * kMaxVaryings];
+
+    Prim() : edge{} {}
 };
 
 }  // namespace glshim::raster

@@ -16,11 +16,13 @@
 #include <thread>
 
 #include "fragment/fragment_ops.h"
-#include "fragment/kernels.h"
+#include "fragment/routine.h"
+#include "state/keys.h"
 #include "raster/fixed.h"
 #include "raster/fp_env.h"
 #include "raster/raster.h"
 #include "raster/setup.h"
+#include "raster/smooth.h"
 #include "raster/traverse.h"
 
 namespace glshim::raster {
@@ -41,7 +43,7 @@ namespace {
 // locked instruction), read by stats() at any time.
 struct alignas(64) ThreadCounters {
     std::atomic<uint64_t> tested{0}, passed{0};
-    std::atomic<uint64_t> path[kNumPrimKinds][fragment::kNumKernels] = {};
+    std::atomic<uint64_t> path[kNumPrimKinds][fragment::kMaxRoutineIds] = {};
 
     static void bump(std::atomic<uint64_t>& c, uint64_t n) {
         c.store(c.load(std::memory_order_relaxed) + n, std::memory_order_relaxed);
@@ -50,7 +52,7 @@ struct alignas(64) ThreadCounters {
         if (t.tested == 0) return;
         bump(tested, t.tested);
         bump(passed, t.passed);
-        bump(path[int(p.kind)][p.kernel], t.tested);
+        bump(path[int(p.kind)][p.routine ? p.routine->id : 0], t.tested);
     }
     void reset() {
         tested.store(0, std::memory_order_relaxed);
@@ -58,6 +60,13 @@ struct alignas(64) ThreadCounters {
         for (auto& k : path)
             for (auto& c : k) c.store(0, std::memory_order_relaxed);
     }
+};
+
+// What a DrawState folds into for the fragment side: the parameters and the
+// interned routine of its key. Queued primitives point into it; scenes keep it alive.
+struct FragmentState {
+    fragment::FragmentParams params;
+    const fragment::FragmentRoutine* routine = nullptr;
 };
 
 // Scene limits: bounded queue memory (a full scene is handed to the pool
@@ -70,6 +79,7 @@ struct Scene {
     std::vector<std::vector<uint32_t>> bins;  // per tile: indices into prims
     std::vector<uint32_t> active;             // tiles with a non-empty bin
     std::vector<std::shared_ptr<const DrawState>> states;
+    std::vector<std::shared_ptr<const FragmentState>> fragment_states;
     const DrawState* last_state = nullptr;
     size_t bin_entries = 0;
     Target target;
@@ -85,6 +95,7 @@ struct Scene {
         active.clear();
         prims.clear();
         states.clear();
+        fragment_states.clear();
         last_state = nullptr;
         bin_entries = 0;
     }
@@ -114,10 +125,11 @@ public:
     Framebuffer* bound() const { return fb_; }
     void set_state(std::shared_ptr<const DrawState> s);
     void triangle(const Vertex& a, const Vertex& b, const Vertex& c, int provoking);
-    void line(const Vertex& a, const Vertex& b, int provoking);
-    void point(const Vertex& v);
+    void line(const Vertex& a, const Vertex& b, int provoking, bool reset_stipple);
+    void point(const Vertex& v, float size);
     void clear(bool color, uint32_t rgba, uint8_t mask, bool depth, uint32_t dv, bool scissor, int sx,
                int sy, int sw, int sh);
+    void clear(const Rasterizer::ClearRequest& q);
     void flush();
     Stats stats() const;
     std::vector<std::pair<std::string, uint64_t>> path_counts() const;
@@ -151,9 +163,11 @@ private:
     bool state_dirty_ = true;
     struct CachedContext {
         std::shared_ptr<const DrawState> state;
+        std::shared_ptr<const FragmentState> fragment;
         int fb_w = -1, fb_h = -1;
         SetupContext ctx;
     };
+    std::shared_ptr<const FragmentState> fragment_;
     CachedContext cache_[2];
     int cache_next_ = 0;
     Target target_;
@@ -170,6 +184,9 @@ private:
     std::deque<Scene*> queue_;
     uint64_t seq_ = 0;
     bool stop_ = false;
+    // 3.4.2: the line stipple counter at the next segment's first column
+    // (calling thread; each Prim gets its own start, so tiles agree).
+    int64_t stipple_counter_ = 0;
 };
 
 // ---------------------------------------------------------------------------
@@ -215,11 +232,12 @@ bool RasterizerImpl::ready() {
             if (c.state == state_ && c.fb_w == fb_w_ && c.fb_h == fb_h_) hit = &c;
         if (hit) {
             ctx_ = hit->ctx;
+            fragment_ = hit->fragment;
         } else {
             validate_context();
             CachedContext& slot = cache_[cache_next_];
             cache_next_ ^= 1;
-            slot = CachedContext{state_, fb_w_, fb_h_, ctx_};
+            slot = CachedContext{state_, fragment_, fb_w_, fb_h_, ctx_};
         }
         state_dirty_ = false;
     }
@@ -242,9 +260,16 @@ void RasterizerImpl::validate_context() {
         clip = intersect(clip, sc);
     }
     ctx_.clip = clip;
-    const fragment::KernelKey key = fragment::kernel_key(s);
-    ctx_.kernel = uint16_t(fragment::kernel_index(key));
-    ctx_.nvar = key.shade == fragment::ShadePath::Shader ? std::clamp(s.num_varyings, 4, kMaxVaryings) : 4;
+    // The fragment side: the canonical key, its interned routine, the parameters.
+    auto fs = std::make_shared<FragmentState>();
+    const fragment::FragmentKey key = fragment::fragment_key(s);
+    fs->params = fragment::fragment_params(s);
+    fs->routine = fragment::routine_for(key);
+    fragment_ = fs;
+    ctx_.routine = fs->routine;
+    ctx_.params = &fs->params;
+    const bool extra = key.shade == fragment::ShadeKind::Phong || key.color_sum || key.fog != fragment::FogMode::Off;
+    ctx_.nvar = extra ? std::clamp(s.num_varyings, 4, kMaxVaryings) : 4;
     ctx_.flat = s.flat;
     ctx_.perspective = s.perspective;
     ctx_.color_write_mask = fragment::color_write_bits(s.color_mask);
@@ -274,10 +299,19 @@ void RasterizerImpl::triangle(const Vertex& a, const Vertex& b, const Vertex& c,
 
 void RasterizerImpl::triangle_setup(const Vertex& a, const Vertex& b, const Vertex& c, const float* flat) {
     Prim& p = begin_prim();
+    // --- 3.5.3 antialiased polygons (raster/smooth.cpp) ---
+    if (ctx_.state && ctx_.state->polygon_smooth) {
+        commit_prim(setup_smooth_triangle(ctx_, a, b, c, flat, p));
+        return;
+    }
+    // --- end antialiased polygons ---
     commit_prim(setup_triangle(ctx_, a, b, c, flat, p));
 }
 
-void RasterizerImpl::line(const Vertex& a, const Vertex& b, int provoking) {
+// 3.4: aliased, wide (3.4.2) and antialiased (3.4.3) segments; the stipple
+// counter runs on across segments unless reset_stipple.
+void RasterizerImpl::line(const Vertex& a, const Vertex& b, int provoking, bool reset_stipple) {
+    if (reset_stipple) stipple_counter_ = 0;
     if (!ready()) return;
     if (!vertex_is_finite(a) || !vertex_is_finite(b)) return;
     ++prim_stats_.lines;
@@ -287,25 +321,46 @@ void RasterizerImpl::line(const Vertex& a, const Vertex& b, int provoking) {
         std::copy(pv.var, pv.var + 4, flat);
     }
     ScopedRoundToNearest rn;
-    if (inside_guard_band(a) && inside_guard_band(b)) {
-        Prim& p = begin_prim();
-        commit_prim(setup_line(ctx_, a, b, ctx_.flat ? flat : nullptr, p));
-        return;
-    }
     Vertex ca = a, cb = b;
-    if (!clip_to_guard_band(ca, cb, ctx_.nvar, ctx_.perspective)) return;
+    if (!(inside_guard_band(a) && inside_guard_band(b)) && !clip_to_guard_band(ca, cb, ctx_.nvar, ctx_.perspective))
+        return;
+    const DrawState& s = *ctx_.state;
     Prim& p = begin_prim();
-    commit_prim(setup_line(ctx_, ca, cb, ctx_.flat ? flat : nullptr, p));
+    bool keep;
+    int64_t columns;
+    if (s.line_smooth) {
+        keep = setup_smooth_line(ctx_, ca, cb, s.line_width, ctx_.flat ? flat : nullptr, p, columns);
+        if (keep) p.smooth.stipple.s0 = stipple_counter_;
+    } else {
+        keep = setup_line(ctx_, ca, cb, ctx_.flat ? flat : nullptr, p);
+        columns = p.line.stipple.columns();
+        if (keep) p.line.stipple.s0 = stipple_counter_;
+    }
+    // 3.4.2: incremented after each fragment of the segment (one per column),
+    // also for the fragments no pixel of the window shows.
+    if (s.line_stipple) stipple_counter_ += columns;
+    commit_prim(keep);
 }
 
-void RasterizerImpl::point(const Vertex& v) {
+// 3.3: points of the state's size, or of their own derived size (point
+// parameters); aliased sizes rounded, antialiased ones the circle's diameter.
+void RasterizerImpl::point(const Vertex& v, float size) {
     if (!ready()) return;
     if (!vertex_is_finite(v)) return;
     ++prim_stats_.points;
     if (!inside_guard_band(v)) return;  // far outside: no pixel can be covered
+    const DrawState& s = *ctx_.state;
     ScopedRoundToNearest rn;
     Prim& p = begin_prim();
-    commit_prim(setup_point(ctx_, v, p));
+    if (s.point_smooth) {
+        commit_prim(setup_smooth_point(ctx_, v, size > 0.0f ? size : s.point_size, p));
+    } else if (size > 0.0f) {
+        SetupContext sc = ctx_;
+        sc.point_size = aliased_point_size(size);
+        commit_prim(setup_point(sc, v, p));
+    } else {
+        commit_prim(setup_point(ctx_, v, p));
+    }
 }
 
 void RasterizerImpl::clear(bool color, uint32_t rgba, uint8_t mask, bool depth, uint32_t dv,
@@ -324,7 +379,32 @@ void RasterizerImpl::clear(bool color, uint32_t rgba, uint8_t mask, bool depth, 
     }
     if (box.empty()) return;
     Prim& p = begin_prim();
-    setup_clear(box, color, rgba, bits, depth, dv, p);
+    setup_clear(box, color, rgba, bits, depth ? kDepthMax : 0u, dv & kDepthMax, p);
+    commit_prim(true);
+}
+
+void RasterizerImpl::clear(const Rasterizer::ClearRequest& q) {
+    if (!ready()) return;
+    const uint32_t bits = fragment::color_write_bits(q.color_mask);
+    const bool color = q.color && bits != 0;
+    uint32_t ds_mask = q.depth ? kDepthMax : 0u;
+    uint32_t ds_value = q.depth_value & kDepthMax;
+    if (q.stencil && q.stencil_mask) {
+        ds_mask |= uint32_t(q.stencil_mask) << kStencilShift;
+        ds_value |= uint32_t(q.stencil_value) << kStencilShift;
+    }
+    if (!color && !ds_mask) return;
+    PixelRect box{0, 0, fb_w_, fb_h_};
+    if (q.scissor_test) {
+        const int64_t x1 = int64_t(q.sx) + std::max(q.sw, 0), y1 = int64_t(q.sy) + std::max(q.sh, 0);
+        box = intersect(box, PixelRect{int(std::clamp<int64_t>(q.sx, 0, fb_w_)),
+                                       int(std::clamp<int64_t>(q.sy, 0, fb_h_)),
+                                       int(std::clamp<int64_t>(x1, 0, fb_w_)),
+                                       int(std::clamp<int64_t>(y1, 0, fb_h_))});
+    }
+    if (box.empty()) return;
+    Prim& p = begin_prim();
+    setup_clear(box, color, q.rgba, bits, ds_mask, ds_value, p);
     commit_prim(true);
 }
 
@@ -364,6 +444,7 @@ void RasterizerImpl::commit_prim(bool keep) {
     const Prim& p = s.prims.back();
     if (p.state && p.state != s.last_state) {
         s.states.push_back(state_);  // keeps the DrawState alive while queued
+        s.fragment_states.push_back(fragment_);
         s.last_state = p.state;
     }
     bin_prim(s, p, uint32_t(s.prims.size() - 1));
@@ -411,7 +492,7 @@ void RasterizerImpl::bin_prim(Scene& s, const Prim& p, uint32_t index) {
     const int tx0 = p.box.x0 >> kTileOrder, tx1 = (p.box.x1 - 1) >> kTileOrder;
     const int ty0 = p.box.y0 >> kTileOrder, ty1 = (p.box.y1 - 1) >> kTileOrder;
     const bool one_tile = tx0 == tx1 && ty0 == ty1;
-    if (one_tile || p.kind == PrimKind::Point || p.kind == PrimKind::Clear) {
+    if (one_tile || p.kind == PrimKind::Point || p.kind == PrimKind::Clear || p.coverage) {
         for (int ty = ty0; ty <= ty1; ++ty)
             for (int tx = tx0; tx <= tx1; ++tx) s.bin(uint32_t(ty * s.tiles_x + tx), index);
         return;
@@ -551,10 +632,11 @@ Stats RasterizerImpl::stats() const {
 std::vector<std::pair<std::string, uint64_t>> RasterizerImpl::path_counts() const {
     std::vector<std::pair<std::string, uint64_t>> out;
     for (int kind = 0; kind < kNumPrimKinds; ++kind) {
-        for (int k = 0; k < fragment::kNumKernels; ++k) {
+        for (int k = 0; k < fragment::kMaxRoutineIds; ++k) {
             uint64_t n = 0;
             for (const auto& c : counters_) n += c->path[kind][k].load(std::memory_order_relaxed);
-            if (n) out.emplace_back(std::string(kPrimKindNames[kind]) + ' ' + fragment::kernel_name(k), n);
+            const fragment::FragmentRoutine* r = fragment::routine_by_id(k);
+            if (n && r) out.emplace_back(std::string(kPrimKindNames[kind]) + ' ' + r->name, n);
         }
     }
     return out;
@@ -577,12 +659,12 @@ void Rasterizer::set_state(std::shared_ptr<const DrawState> s) { impl_->set_stat
 void Rasterizer::triangle(const Vertex& a, const Vertex& b, const Vertex& c, int provoking) {
     impl_->triangle(a, b, c, provoking);
 }
-void Rasterizer::line(const Vertex& a, const Vertex& b, int provoking, bool) { impl_->line(a, b, provoking); }
-void Rasterizer::point(const Vertex& v) { impl_->point(v); }
-void Rasterizer::point(const Vertex& v, float) { impl_->point(v); }
-void Rasterizer::clear(const ClearRequest& q) {
-    impl_->clear(q.color, q.rgba, q.color_mask, q.depth, q.depth_value, q.scissor_test, q.sx, q.sy, q.sw, q.sh);
+void Rasterizer::line(const Vertex& a, const Vertex& b, int provoking, bool reset_stipple) {
+    impl_->line(a, b, provoking, reset_stipple);
 }
+void Rasterizer::point(const Vertex& v) { impl_->point(v, 0.0f); }
+void Rasterizer::point(const Vertex& v, float size) { impl_->point(v, size); }
+void Rasterizer::clear(const ClearRequest& q) { impl_->clear(q); }
 void Rasterizer::clear(bool color, uint32_t rgba, uint8_t color_mask, bool depth, uint32_t depth_value,
                        bool scissor_test, int sx, int sy, int sw, int sh) {
     impl_->clear(color, rgba, color_mask, depth, depth_value, scissor_test, sx, sy, sw, sh);

@@ -8,6 +8,7 @@
 
 #include "fragment/fragment_ops.h"
 #include "raster/fixed.h"
+#include "raster/smooth.h"
 
 namespace glshim::raster {
 
@@ -30,14 +31,25 @@ Plane to_float(const PlaneD& p) { return {float(p.a), float(p.dx), float(p.dy)};
 // and p2 = c w2' / s with s = a w0' + b w1' + c w2' (w' = 1/w normalised).
 void set_interpolation(const SetupContext& sc, const PlaneD& l1, const PlaneD& l2, const Vertex* v0,
                        const Vertex* v1, const Vertex* v2, const float* flat_color, Prim& p) {
-    const double z0 = v0->z;
-    const double dz1 = double(v1->z) - z0;
-    const double dz2 = v2 ? double(v2->z) - z0 : 0.0;
-    p.z = to_float(PlaneD{z0, 0.0, 0.0} + l1 * dz1 + l2 * dz2);
+    // Depth in units of the 24-bit buffer (4.1.6, 2.11.1: round(z (2^24 - 1))),
+    // as an exact integer at the anchor plus a float plane of the small
+    // remainder: Z(i, j) = z0 + floor(zd(i, j) + 1/2). Anchored at the
+    // primitive's own vertex, never at the scissor box or a tile, so the same
+    // primitive gives the same depth at a pixel however it is cut (appendix A).
+    const double zs = double(kDepthMax);
+    const double z0 = double(v0->z) * zs;
+    const double dz1 = double(v1->z) * zs - z0;
+    const double dz2 = v2 ? double(v2->z) * zs - z0 : 0.0;
+    const PlaneD zp = PlaneD{z0, 0.0, 0.0} + l1 * dz1 + l2 * dz2;
+    const double za = std::isfinite(zp.a) ? std::clamp(zp.a, -1e9, 1e9) : 0.0;
+    p.z0 = int32_t(std::floor(za));
+    p.z = Plane{float(za - double(p.z0)), float(zp.dx), float(zp.dy)};
 
     double w0 = v0->inv_w, w1 = v1->inv_w, w2 = v2 ? v2->inv_w : w0;
     const double wmax = std::max(w0, std::max(w1, w2));
-    const bool persp = sc.perspective && w0 > 0.0 && w1 > 0.0 && w2 > 0.0 && wmax < 1e300;
+    const bool persp = sc.perspective && w0 > 0.0 && w1 > 0.0 && w2 > 0.0 && wmax < 1e300 &&
+                       !(w0 == w1 && w1 == w2);  // equal w: the perspective weights are the linear ones
+    p.affine = !persp;
     if (persp) {
         w0 /= wmax;
         w1 /= wmax;
@@ -71,13 +83,16 @@ void set_interpolation(const SetupContext& sc, const PlaneD& l1, const PlaneD& l
     p.flat_rgba = fragment::pack_rgba(colour);
 }
 
-void set_common(const SetupContext& sc, PrimKind kind, const PixelRect& box, Prim& p) {
+// anchor: the pixel the interpolation planes are expressed from (a function
+// of the primitive's vertices only).
+void set_common(const SetupContext& sc, PrimKind kind, const PixelRect& box, int ax, int ay, Prim& p) {
     p.kind = kind;
-    p.kernel = sc.kernel;
+    p.routine = sc.routine;
     p.state = sc.state;
+    p.params = sc.params;
     p.box = box;
-    p.ox = box.x0;
-    p.oy = box.y0;
+    p.ox = ax;
+    p.oy = ay;
     p.color_write_mask = sc.color_write_mask;
     p.small_edges = true;
 }
@@ -114,7 +129,9 @@ bool setup_triangle(const SetupContext& sc, const Vertex& a, const Vertex& b, co
                   int(floor_div(max_x, kFixedOne)) + 1, int(floor_div(max_y, kFixedOne)) + 1};
     box = intersect(box, sc.clip);
     if (box.empty()) return false;
-    set_common(sc, PrimKind::Triangle, box, p);
+    // The anchor: the pixel holding the first vertex.
+    set_common(sc, PrimKind::Triangle, box, int(floor_div(X[0] + kFixedOne / 2, kFixedOne)),
+               int(floor_div(Y[0] + kFixedOne / 2, kFixedOne)), p);
 
     int64_t max_delta = 0;
     for (int e = 0; e < 3; ++e) {
@@ -155,6 +172,7 @@ bool setup_line(const SetupContext& sc, const Vertex& a, const Vertex& b, const 
                 Prim& p) {
     const int64_t xa = snap_to_fixed(a.x), ya = snap_to_fixed(a.y);
     const int64_t xb = snap_to_fixed(b.x), yb = snap_to_fixed(b.y);
+    p.line = LineCoverage{};  // no columns: the stipple counter does not advance
     if (xa == xb && ya == yb) return false;  // zero length: pb is in every diamond pa is
     LineCoverage L;
     L.x_major = iabs64(xb - xa) >= iabs64(yb - ya);
@@ -179,6 +197,10 @@ bool setup_line(const SetupContext& sc, const Vertex& a, const Vertex& b, const 
     // the line does not rise (and the upper one when it rises); y-major, the
     // left side (inside towards +x) is inclusive, the right one exclusive.
     L.lower_inclusive = L.x_major ? L.dv <= 0 : true;
+    // 3.4.2: the stipple and the columns the segment produces; p.line is
+    // filled even when nothing lands in the clip rectangle, for the counter.
+    if (sc.state) set_line_stipple(*sc.state, L, L.stipple);
+    p.line = L;
     // Conservative pixel box: the major extent plus half a pixel, the minor
     // extent plus half the width and a pixel.
     const int64_t umin = std::min(L.ua, L.ub) - kFixedOne / 2, umax = std::max(L.ua, L.ub) + kFixedOne / 2;
@@ -189,7 +211,8 @@ bool setup_line(const SetupContext& sc, const Vertex& a, const Vertex& b, const 
     PixelRect box = L.x_major ? PixelRect{u0, v0, u1, v1} : PixelRect{v0, u0, v1, u1};
     box = intersect(box, sc.clip);
     if (box.empty()) return false;
-    set_common(sc, PrimKind::Line, box, p);
+    set_common(sc, PrimKind::Line, box, int(floor_div(xa + kFixedOne / 2, kFixedOne)),
+               int(floor_div(ya + kFixedOne / 2, kFixedOne)), p);
     p.line = L;
 
     // The interpolation parameter t of a fragment is measured along the major
@@ -217,20 +240,21 @@ bool setup_point(const SetupContext& sc, const Vertex& v, Prim& p) {
     PixelRect box{i0, j0, i0 + int(s), j0 + int(s)};
     box = intersect(box, sc.clip);
     if (box.empty()) return false;
-    set_common(sc, PrimKind::Point, box, p);
+    set_common(sc, PrimKind::Point, box, box.x0, box.y0, p);
     // Every fragment takes the point's values: all gradients are zero.
     set_interpolation(sc, PlaneD{}, PlaneD{}, &v, &v, nullptr, nullptr, p);
     return true;
 }
 
 void setup_clear(const PixelRect& box, bool color, uint32_t rgba, uint32_t color_write_mask,
-                 bool depth, uint32_t depth_value, Prim& p) {
+                 uint32_t depth_stencil_mask, uint32_t depth_stencil_value, Prim& p) {
     p.kind = PrimKind::Clear;
     p.state = nullptr;
+    p.routine = nullptr;
     p.box = box;
     p.ox = box.x0;
     p.oy = box.y0;
-    p.clear = ClearParams{color, depth, rgba, color_write_mask, depth_value & kDepthMax};
+    p.clear = ClearParams{color, rgba, color_write_mask, depth_stencil_mask, depth_stencil_value};
 }
 
 // ---------------------------------------------------------------------------

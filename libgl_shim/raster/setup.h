@@ -2,6 +2,7 @@
 // lattice, edge functions with the fill rule, interpolation planes, and the
 // window-space guard band that keeps every fixed-point value in range.
 #pragma once
+#include "fragment/block.h"
 #include "raster/prim.h"
 
 namespace glshim::raster {
@@ -10,7 +11,8 @@ namespace glshim::raster {
 struct SetupContext {
     const DrawState* state = nullptr;
     PixelRect clip;            // framebuffer, intersected with the scissor box (4.1.2)
-    uint16_t kernel = 0;
+    const fragment::FragmentRoutine* routine = nullptr;  // the fragment routine of the state's key
+    const fragment::FragmentParams* params = nullptr; // its parameters (owned by the rasterizer's cache)
     int nvar = 4;              // varyings carried per primitive
     bool flat = false;
     bool perspective = true;
@@ -37,7 +39,7 @@ bool setup_line(const SetupContext& sc, const Vertex& a, const Vertex& b, const 
                 Prim& out);
 bool setup_point(const SetupContext& sc, const Vertex& v, Prim& out);
 void setup_clear(const PixelRect& box, bool color, uint32_t rgba, uint32_t color_write_mask,
-                 bool depth, uint32_t depth_value, Prim& out);
+                 uint32_t depth_stencil_mask, uint32_t depth_stencil_value, Prim& out);
 
 // Clips a triangle to the guard band (window space; z and 1/w linear,
 // varyings perspective-correct unless !perspective). Returns the number of

@@ -2,6 +2,7 @@
 // stipple (3.4.2): setup on the calling thread, coverage per pixel in
 // traversal. See smooth.h for the coverage each shape uses.
 #include "raster/smooth.h"
+#include "raster/traverse.h"
 
 #include <algorithm>
 #include <cmath>
@@ -139,7 +140,7 @@ double line_coverage(const SmoothShape& s, int i, int j) {
 // Hands one block with its coverage to the fragment routine.
 void emit_block(const Prim& p, const Target& t, int bx, int by, uint64_t mask, const float* cov,
                 FragTally& tally) {
-    static thread_local fragment::FragBlock blk;
+    fragment::FragBlock& blk = thread_block();
     blk.bx = bx;
     blk.by = by;
     blk.ncols = std::min(8, t.width - bx);

@@ -4,8 +4,10 @@
 #include "raster/traverse.h"
 
 #include <algorithm>
+#include <memory>
 
 #include "raster/fixed.h"
+#include "raster/smooth.h"
 
 #if defined(__SSE2__) && !defined(GLSHIM_RASTER_SCALAR)
 #include <emmintrin.h>
@@ -19,9 +21,21 @@ namespace {
 using fragment::BlockFn;
 using fragment::FragBlock;
 
+}  // namespace
+
+// One block per thread on the heap: only a pointer lives in TLS (a library
+// loaded with dlopen has little static TLS to spare).
+FragBlock& thread_block() {
+    static thread_local std::unique_ptr<FragBlock> blk;
+    if (!blk) blk = std::make_unique<FragBlock>();
+    return *blk;
+}
+
+namespace {
+
 // Hands one block to the fragment routine.
 inline void run_block(const Prim& p, const Target& t, BlockFn fn, int bx, int by, uint64_t mask, FragTally& tally) {
-    static thread_local FragBlock blk;
+    FragBlock& blk = thread_block();
     blk.bx = bx;
     blk.by = by;
     blk.ncols = std::min(8, t.width - bx);
@@ -182,13 +196,6 @@ private:
     int n_ = 0;
 };
 
-// Open diamond |x - xc| + |y - yc| < 1/2 around a pixel centre (3.4.1).
-inline bool in_diamond(int64_t u, int64_t v, int64_t uc, int64_t vc) {
-    const int64_t du = u > uc ? u - uc : uc - u;
-    const int64_t dv = v > vc ? v - vc : vc - v;
-    return du + dv < kFixedOne / 2;
-}
-
 // 3.4.1 diamond-exit rule, per major-axis column (x-major) or row
 // (y-major) m with centre u_c = 256 m:
 //  - the fragment of a column is the pixel nearest the line there (centres
@@ -209,37 +216,10 @@ void rasterize_line(const Prim& p, const PixelRect& r, const Target& t, BlockFn 
     const LineCoverage& L = p.line;
     const int m0 = L.x_major ? r.x0 : r.y0, m1 = L.x_major ? r.x1 : r.y1;
     const int n0 = L.x_major ? r.y0 : r.x0, n1 = L.x_major ? r.y1 : r.x1;
-    // Major-axis centres strictly before pb, from pa on.
-    const bool forward = L.ub > L.ua;
+    // The columns of the diamond-exit rule (raster/smooth.cpp, shared with
+    // the stipple counter of 3.4.2).
     int64_t first, last;
-    if (forward) {
-        first = ceil_div(L.ua, kFixedOne);
-        last = ceil_div(L.ub, kFixedOne) - 1;
-    } else {
-        first = floor_div(L.ub, kFixedOne) + 1;
-        last = ceil_div(L.ua, kFixedOne) - 1;
-    }
-    // The pixels holding pa and pb: pa's is added when pa lies inside its
-    // diamond, pb's removed when pb does.
-    const int64_t ms = floor_div(L.ua + kFixedOne / 2, kFixedOne);
-    const int64_t me = floor_div(L.ub + kFixedOne / 2, kFixedOne);
-    const int64_t ns = floor_div(L.va + kFixedOne / 2, kFixedOne);
-    const int64_t ne = floor_div(L.vb + kFixedOne / 2, kFixedOne);
-    bool start_in = in_diamond(L.ua, L.va, ms * kFixedOne, ns * kFixedOne);
-    if (!forward && !start_in && L.ua == ms * kFixedOne && L.va == ns * kFixedOne - kFixedOne / 2) {
-        // pa on the corner of two diamonds, on the centre line of its column
-        // but on a pixel boundary across: llvmpipe keeps the start when the
-        // segment heads down (x-major) or to the right or straight (y-major).
-        start_in = L.x_major ? L.vb < L.va : L.vb >= L.va;
-    }
-    if (start_in) {
-        if (forward) first = std::min(first, ms);
-        else last = std::max(last, ms);
-    }
-    if (in_diamond(L.ub, L.vb, me * kFixedOne, ne * kFixedOne)) {
-        if (forward) last = std::min(last, me - 1);
-        else first = std::max(first, me + 1);
-    }
+    line_columns(L, first, last);
     first = std::max<int64_t>(first, m0);
     last = std::min<int64_t>(last, m1 - 1);
     if (first > last) return;
@@ -258,7 +238,7 @@ void rasterize_line(const Prim& p, const PixelRect& r, const Target& t, BlockFn 
         int64_t a = q + c, b = a + w1;
         a = std::max<int64_t>(a, n0);
         b = std::min<int64_t>(b, n1 - 1);
-        if (a <= b) {
+        if (a <= b && L.stipple.keep(m)) {  // 3.4.2: the whole column shares one counter
             if (L.x_major) {
                 for (int64_t n = a; n <= b; ++n) sink.add(int(m), int(n));
             } else {
@@ -291,9 +271,15 @@ void clear_region(const Prim& p, const PixelRect& r, const Target& t) {
                 for (int x = r.x0; x < r.x1; ++x) row[x] = (row[x] & keep) | set;
             }
         }
-        if (c.depth) {
+        if (c.depth_stencil_mask) {
+            // 4.2.3: depth and/or the stencil bits under the stencil write mask.
             uint32_t* row = t.depth + size_t(y) * w;
-            std::fill(row + r.x0, row + r.x1, c.depth_value);
+            const uint32_t keep = ~c.depth_stencil_mask, set = c.depth_stencil_value & c.depth_stencil_mask;
+            if (keep == 0) {
+                std::fill(row + r.x0, row + r.x1, set);
+            } else {
+                for (int x = r.x0; x < r.x1; ++x) row[x] = (row[x] & keep) | set;
+            }
         }
     }
 }
@@ -302,15 +288,19 @@ void clear_region(const Prim& p, const PixelRect& r, const Target& t) {
 
 void rasterize(const Prim& p, const PixelRect& region, const Target& t, FragTally& tally) {
     if (region.empty()) return;
+    if (p.coverage) {  // 3.3.2, 3.4.3, 3.5.3: antialiased (raster/smooth.cpp)
+        rasterize_smooth(p, region, t, tally);
+        return;
+    }
     switch (p.kind) {
     case PrimKind::Triangle:
-        rasterize_triangle(p, region, t, fragment::kernel_function(p.kernel), tally);
+        rasterize_triangle(p, region, t, p.routine->entry, tally);
         break;
     case PrimKind::Line:
-        rasterize_line(p, region, t, fragment::kernel_function(p.kernel), tally);
+        rasterize_line(p, region, t, p.routine->entry, tally);
         break;
     case PrimKind::Point:
-        rasterize_rect(p, region, t, fragment::kernel_function(p.kernel), tally);
+        rasterize_rect(p, region, t, p.routine->entry, tally);
         break;
     case PrimKind::Clear:
         clear_region(p, region, t);

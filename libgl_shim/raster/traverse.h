@@ -2,10 +2,15 @@
 // running inline) a primitive produces, handed to the primitive's fragment
 // kernel in 8x8 blocks.
 #pragma once
-#include "fragment/kernels.h"
+#include "fragment/block.h"
+#include "fragment/routine.h"
 #include "raster/prim.h"
 
 namespace glshim::raster {
+
+// The calling thread's scratch block.
+fragment::FragBlock& thread_block();
+
 
 // Rasterizes p inside region (already intersected with p.box). Fragment
 // counts go to tally.

@@ -132,9 +132,11 @@ struct FragmentOpsState {  // 4.1
     bool stencil_test = false;
     GLenum stencil_func = GL_ALWAYS;
     GLint stencil_ref = 0;            // as given; clamped to [0, 2^s - 1] when used
-    GLuint stencil_value_mask = ~0u;  // all ones
+    // Both masks start as "1's" (table 6.17) in the 8 bitplanes of our stencil
+    // buffer, as Mesa's do: glGetIntegerv reads 255 in a fresh context.
+    GLuint stencil_value_mask = 0xFFu;
     GLenum stencil_fail = GL_KEEP, stencil_depth_fail = GL_KEEP, stencil_depth_pass = GL_KEEP;
-    GLuint stencil_writemask = ~0u;
+    GLuint stencil_writemask = 0xFFu;
     GLint clear_stencil = 0;
     // 4.1.7 blending (GL 1.4: separate factors; GL_ARB_imaging / 1.4: colour and equation)
     bool blend = false;
@@ -168,6 +170,7 @@ struct FogState {
     glm::vec4 color{0, 0, 0, 0};
     float index = 0.0f;
     GLenum coord_src = GL_FRAGMENT_DEPTH;  // GL_FOG_COORDINATE_SOURCE (1.4)
+    bool color_sum = false;  // 3.9 (1.4): GL_COLOR_SUM, in the fog attribute group (table 6.13)
 };
 
 struct PixelStoreState {
@@ -204,6 +207,8 @@ struct ClientArray {
 struct VertexArrayState {
     ClientArray vertex{false, 4, GL_FLOAT}, normal{false, 3, GL_FLOAT}, color{false, 4, GL_FLOAT},
         index{false, 1, GL_FLOAT}, texcoord{false, 4, GL_FLOAT}, edge_flag{false, 1, GL_UNSIGNED_BYTE};
+    // GL 1.4: GL_SECONDARY_COLOR_ARRAY (size always 3) and GL_FOG_COORDINATE_ARRAY.
+    ClientArray secondary_color{false, 3, GL_FLOAT}, fog_coord{false, 1, GL_FLOAT};
 };
 
 // 5.4: display lists (dlist/). The store of names and contents is shared by
@@ -331,6 +336,7 @@ struct Context {
     bool in_begin_end = false;
     GLenum prim_mode = 0;
     std::vector<ImmVertex> imm;  // vertices of the current glBegin/glEnd
+    bool imm_batched = false;    // part of this glBegin/glEnd was drawn already (api/vertex.cpp batches)
     std::vector<ImmMaterialChange> imm_material;  // glMaterial calls between glBegin and glEnd
 
     LightingState lighting;

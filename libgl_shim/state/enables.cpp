@@ -1,6 +1,7 @@
-// The glEnable capabilities of GL 1.3 (table 6.x "enable" entries). Caps whose
-// feature is not implemented yet (blending, fog, textures, ...) are still valid
-// state: they can be set and queried; README lists what they do not do yet.
+// The glEnable capabilities of GL 1.4 (table 6.x "enable" entries). Caps whose
+// feature is not implemented yet (textures, evaluators, imaging, multisample)
+// are still valid state: they can be set and queried; README lists what they
+// do not do yet.
 #include "state/enables.h"
 
 namespace glshim {
@@ -8,11 +9,10 @@ namespace glshim {
 namespace {
 // Valid capabilities without a dedicated member: stored in Context::misc_enables.
 constexpr GLenum kMiscCaps[] = {
-    GL_ALPHA_TEST, GL_AUTO_NORMAL, GL_BLEND, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP, GL_FOG,
-    GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL, GL_MAP1_TEXTURE_COORD_1, GL_MAP1_TEXTURE_COORD_2,
+    GL_AUTO_NORMAL, GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL, GL_MAP1_TEXTURE_COORD_1, GL_MAP1_TEXTURE_COORD_2,
     GL_MAP1_TEXTURE_COORD_3, GL_MAP1_TEXTURE_COORD_4, GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP2_COLOR_4,
     GL_MAP2_INDEX, GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3,
-    GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_STENCIL_TEST, GL_TEXTURE_1D, GL_TEXTURE_2D,
+    GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4, GL_TEXTURE_1D, GL_TEXTURE_2D,
     GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q, GL_COLOR_TABLE, GL_CONVOLUTION_1D,
     GL_CONVOLUTION_2D, GL_SEPARABLE_2D, GL_HISTOGRAM, GL_MINMAX, GL_POST_CONVOLUTION_COLOR_TABLE,
     GL_POST_COLOR_MATRIX_COLOR_TABLE, GL_TEXTURE_3D, GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE,
@@ -29,6 +29,13 @@ bool* enable_flag(Context& c, GLenum cap) {
         case GL_DEPTH_TEST: return &c.frag.depth_test;
         case GL_SCISSOR_TEST: return &c.frag.scissor_test;
         case GL_DITHER: return &c.frag.dither;
+        case GL_ALPHA_TEST: return &c.frag.alpha_test;
+        case GL_STENCIL_TEST: return &c.frag.stencil_test;
+        case GL_BLEND: return &c.frag.blend;
+        case GL_COLOR_LOGIC_OP: return &c.frag.color_logic_op;
+        case GL_INDEX_LOGIC_OP: return &c.frag.index_logic_op;
+        case GL_FOG: return &c.fog.enabled;
+        case GL_COLOR_SUM: return &c.fog.color_sum;
         case GL_CULL_FACE: return &c.rast.cull_face;
         case GL_POINT_SMOOTH: return &c.rast.point_smooth;
         case GL_LINE_SMOOTH: return &c.rast.line_smooth;
@@ -55,6 +62,17 @@ uint32_t enable_dirty_bits(GLenum cap) {
     switch (cap) {
         case GL_LIGHTING: case GL_COLOR_MATERIAL: case GL_NORMALIZE: case GL_RESCALE_NORMAL:
             return kDirtyLighting | kDirtyTransform;
+        // The fine-grained groups, with kDirtyRaster while validation still
+        // rebuilds the draw state on it (state/validate.cpp).
+        case GL_ALPHA_TEST: case GL_STENCIL_TEST: case GL_BLEND: case GL_COLOR_LOGIC_OP: case GL_INDEX_LOGIC_OP:
+        case GL_DEPTH_TEST: case GL_SCISSOR_TEST: case GL_DITHER:
+            return kDirtyFragment | kDirtyRaster;  // 4.1
+        case GL_FOG: return kDirtyFog | kDirtyRaster;  // 3.10
+        // 3.9: whether the vertex stage carries secondary colours depends on it too.
+        case GL_COLOR_SUM: return kDirtyFog | kDirtyLighting | kDirtyRaster;
+        case GL_POINT_SMOOTH: return kDirtyPoint | kDirtyRaster;
+        case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: return kDirtyLine | kDirtyRaster;
+        case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE: return kDirtyPolygon | kDirtyRaster;
         default: return kDirtyRaster;
     }
 }

@@ -15,8 +15,13 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 namespace glshim {
+
+namespace raster {
+struct DrawState;
+}
 
 namespace fragment {
 
@@ -85,6 +90,11 @@ struct FragmentKey {
 };
 static_assert(sizeof(FragmentKey) <= 32);
 static_assert(std::is_trivially_copyable_v<FragmentKey>);
+
+// The canonical key and the parameters of a draw state (state/keys.cpp).
+FragmentKey fragment_key(const raster::DrawState& s);
+struct FragmentParams;
+FragmentParams fragment_params(const raster::DrawState& s);
 
 // "depth<, blend src_alpha/1-src_alpha, fog linear/fragment" (GLSHIM_STATS).
 std::string describe(const FragmentKey& k);

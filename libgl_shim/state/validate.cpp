@@ -32,12 +32,168 @@ int precision_setting() {
     return p;
 }
 
+
+// What each dirty bit invalidates (the one table of it): a glTranslate
+// rebuilds the matrices only; a glColor marks nothing; the draw state (the
+// fragment side: key, parameters, routine) is rebuilt only when state it
+// reads changed.
+enum Product : uint32_t {
+    kMatrices = 1u << 0,        // modelview, projection, mvp, normal matrix, viewport mapping
+    kClipPlanes = 1u << 1,      // enabled user clip planes
+    kLightingChoice = 1u << 2,  // the lighting routine and its snapshot
+    kDrawState = 1u << 3,       // raster::DrawState (fragment key, parameters, layout)
+};
+struct Invalidation {
+    uint32_t bit;
+    uint32_t products;
+};
+constexpr Invalidation kInvalidates[] = {
+    {kDirtyTransform, kMatrices},
+    {kDirtyLighting, kMatrices | kLightingChoice | kDrawState},
+    {kDirtyRaster, kLightingChoice | kDrawState},  // shade model, viewport-free raster state
+    {kDirtyClip, kClipPlanes},
+    {kDirtyFragment, kDrawState},
+    {kDirtyFog, kDrawState},
+    {kDirtyPoint, kDrawState},
+    {kDirtyLine, kDrawState},
+    {kDirtyPolygon, kDrawState},
+};
+
+uint32_t products_of(uint32_t dirty) {
+    uint32_t p = 0;
+    for (const Invalidation& i : kInvalidates)
+        if (dirty & i.bit) p |= i.products;
+    if (dirty & ~uint32_t(kDirtyTransform | kDirtyLighting | kDirtyRaster | kDirtyClip | kDirtyFragment |
+                          kDirtyFog | kDirtyPoint | kDirtyLine | kDirtyPolygon))
+        p = ~0u;  // unknown bits (kDirtyAll): everything
+    return p;
+}
+
+fragment::StencilOp stencil_op(GLenum op) {
+    using fragment::StencilOp;
+    switch (op) {
+    case GL_ZERO: return StencilOp::Zero;
+    case GL_REPLACE: return StencilOp::Replace;
+    case GL_INCR: return StencilOp::Incr;
+    case GL_DECR: return StencilOp::Decr;
+    case GL_INVERT: return StencilOp::Invert;
+    case GL_INCR_WRAP: return StencilOp::IncrWrap;
+    case GL_DECR_WRAP: return StencilOp::DecrWrap;
+    default: return StencilOp::Keep;
+    }
+}
+
+fragment::BlendFactor blend_factor(GLenum f) {
+    using fragment::BlendFactor;
+    switch (f) {
+    case GL_ZERO: return BlendFactor::Zero;
+    case GL_SRC_COLOR: return BlendFactor::SrcColor;
+    case GL_ONE_MINUS_SRC_COLOR: return BlendFactor::OneMinusSrcColor;
+    case GL_DST_COLOR: return BlendFactor::DstColor;
+    case GL_ONE_MINUS_DST_COLOR: return BlendFactor::OneMinusDstColor;
+    case GL_SRC_ALPHA: return BlendFactor::SrcAlpha;
+    case GL_ONE_MINUS_SRC_ALPHA: return BlendFactor::OneMinusSrcAlpha;
+    case GL_DST_ALPHA: return BlendFactor::DstAlpha;
+    case GL_ONE_MINUS_DST_ALPHA: return BlendFactor::OneMinusDstAlpha;
+    case GL_SRC_ALPHA_SATURATE: return BlendFactor::SrcAlphaSaturate;
+    case GL_CONSTANT_COLOR: return BlendFactor::ConstColor;
+    case GL_ONE_MINUS_CONSTANT_COLOR: return BlendFactor::OneMinusConstColor;
+    case GL_CONSTANT_ALPHA: return BlendFactor::ConstAlpha;
+    case GL_ONE_MINUS_CONSTANT_ALPHA: return BlendFactor::OneMinusConstAlpha;
+    default: return BlendFactor::One;
+    }
+}
+
+fragment::BlendEquation blend_equation(GLenum e) {
+    using fragment::BlendEquation;
+    switch (e) {
+    case GL_FUNC_SUBTRACT: return BlendEquation::Subtract;
+    case GL_FUNC_REVERSE_SUBTRACT: return BlendEquation::ReverseSubtract;
+    case GL_MIN: return BlendEquation::Min;
+    case GL_MAX: return BlendEquation::Max;
+    default: return BlendEquation::Add;
+    }
+}
+
 }  // namespace
+
+// The fragment-side state of the context as the raster stage takes it.
+void fill_draw_state(const Context& c, const Derived& d, raster::DrawState& s) {
+    const FragmentOpsState& f = c.frag;
+    s.scissor_test = f.scissor_test;
+    s.scissor_x = f.scissor_x;
+    s.scissor_y = f.scissor_y;
+    s.scissor_w = f.scissor_w;
+    s.scissor_h = f.scissor_h;
+    s.alpha_test = f.alpha_test;
+    s.alpha_func = depth_func(f.alpha_func);
+    s.alpha_ref = f.alpha_ref;
+    s.stencil_test = f.stencil_test;
+    s.stencil_bits = c.stencil_bits;
+    s.stencil_func = depth_func(f.stencil_func);
+    s.stencil_ref = f.stencil_ref;
+    s.stencil_value_mask = f.stencil_value_mask;
+    s.stencil_write_mask = f.stencil_writemask;
+    s.stencil_fail = stencil_op(f.stencil_fail);
+    s.stencil_zfail = stencil_op(f.stencil_depth_fail);
+    s.stencil_zpass = stencil_op(f.stencil_depth_pass);
+    // 4.1.5: with no depth buffer the depth test always passes (and writes nothing).
+    s.depth_test = f.depth_test && c.has_depth_buffer;
+    s.depth_func = depth_func(f.depth_func);
+    s.depth_write = f.depth_mask;
+    s.blend = f.blend;
+    s.blend_equation = blend_equation(f.blend_equation);
+    s.blend_src_rgb = blend_factor(f.blend_src_rgb);
+    s.blend_dst_rgb = blend_factor(f.blend_dst_rgb);
+    s.blend_src_alpha = blend_factor(f.blend_src_alpha);
+    s.blend_dst_alpha = blend_factor(f.blend_dst_alpha);
+    for (int i = 0; i < 4; ++i) {
+        s.blend_color[i] = f.blend_color[i];
+        s.fog_color[i] = c.fog.color[i];
+    }
+    s.logic_op_enabled = f.color_logic_op;
+    s.logic_op = uint8_t(std::clamp<int>(int(f.logic_op) - int(GL_CLEAR), 0, 15));
+    s.color_mask = uint8_t((f.color_mask[0] ? 1 : 0) | (f.color_mask[1] ? 2 : 0) | (f.color_mask[2] ? 4 : 0) |
+                           (f.color_mask[3] ? 8 : 0));
+    // 3.10 fog; GL_FOG_HINT GL_FASTEST (or GLSHIM_PRECISION=fast) computes the factor per vertex.
+    const bool fog = c.fog.enabled;
+    if (fog) {
+        s.fog = c.fog.mode == GL_LINEAR ? fragment::FogMode::Linear
+                : c.fog.mode == GL_EXP2 ? fragment::FogMode::Exp2 : fragment::FogMode::Exp;
+        s.fog_per_vertex = c.hints.fog == GL_FASTEST || precision_setting() == 0;
+    }
+    s.fog_density = c.fog.density;
+    s.fog_start = c.fog.start;
+    s.fog_end = c.fog.end;
+    // 3.9 colour sum: the lit secondary colour (GL_SEPARATE_SPECULAR_COLOR,
+    // smooth), or with lighting off the current secondary colour when
+    // GL_COLOR_SUM is enabled. (Flat and Phong shading sum at the vertex /
+    // in the lighting stage.)
+    const bool sum = d.lighting.secondary || (!c.lighting.enabled && c.fog.color_sum);
+    s.color_sum = sum;
+    s.flat = c.lighting.shade_model == GL_FLAT;
+    s.layout = varying_layout(sum, fog, d.phong);
+    s.num_varyings = s.layout.count;
+    // 3.5.x / GL_PERSPECTIVE_CORRECTION_HINT: GL_FASTEST (or GLSHIM_PRECISION=fast)
+    // interpolates varyings linearly in screen space.
+    s.perspective = !(c.hints.perspective_correction == GL_FASTEST || precision_setting() == 0);
+    s.point_size = std::clamp(c.rast.point_size, 1.0f, kMaxPointSize);
+    s.line_width = std::clamp(c.rast.line_width, 1.0f, kMaxLineWidth);
+    s.point_smooth = c.rast.point_smooth;
+    s.line_smooth = c.rast.line_smooth;
+    s.polygon_smooth = c.rast.polygon_smooth;
+    s.line_stipple = c.rast.line_stipple;
+    s.line_stipple_factor = c.rast.line_stipple_factor;
+    s.line_stipple_pattern = c.rast.line_stipple_pattern;
+    s.polygon_stipple = c.rast.polygon_stipple;
+    std::copy(c.rast.polygon_stipple_pattern, c.rast.polygon_stipple_pattern + 32, s.polygon_stipple_pattern);
+}
 
 void Context::validate() {
     Derived& d = derived;
     stats->validations++;
-    if (dirty & (kDirtyTransform | kDirtyLighting)) {
+    const uint32_t products = products_of(dirty);
+    if (products & kMatrices) {
         d.modelview_d = modelview.top();
         d.projection_d = projection.top();
         d.modelview = glm::mat4(d.modelview_d);
@@ -67,14 +223,14 @@ void Context::validate() {
         d.vp_sz = (v.far_val - v.near_val) * 0.5;
         d.vp_oz = (v.far_val + v.near_val) * 0.5;
     }
-    if (dirty & kDirtyClip) {
+    if (products & kClipPlanes) {
         d.enabled_clip_planes = 0;
         for (int i = 0; i < kMaxClipPlanes; ++i) {
             if (clip_plane_enabled[i]) d.enabled_clip_planes |= 1 << i;
             d.clip_planes_eye[i] = glm::vec4(clip_plane[i]);
         }
     }
-    if (dirty & (kDirtyLighting | kDirtyRaster | kDirtyTransform)) {
+    if (products & kLightingChoice) {
         d.lighting = tnl::choose_lighting(*this);
         // GL_PHONG_WIN evaluates the lighting equation per fragment; with
         // lighting off there is nothing to evaluate and it shades smoothly.
@@ -83,27 +239,10 @@ void Context::validate() {
         d.needs_eye = d.lighting.needs_eye || d.phong;
         d.needs_normal = d.lighting.needs_normal || d.phong;
     }
-    if (dirty & (kDirtyRaster | kDirtyLighting | kDirtyTransform)) {
+    if (products & kDrawState) {
         raster::DrawState s;
-        // 4.1.5: with no depth buffer the depth test always passes (and writes nothing).
-        s.depth_test = frag.depth_test && has_depth_buffer;
-        s.depth_func = depth_func(frag.depth_func);
-        s.depth_write = frag.depth_mask;
-        s.scissor_test = frag.scissor_test;
-        s.scissor_x = frag.scissor_x;
-        s.scissor_y = frag.scissor_y;
-        s.scissor_w = frag.scissor_w;
-        s.scissor_h = frag.scissor_h;
-        s.color_mask = uint8_t((frag.color_mask[0] ? 1 : 0) | (frag.color_mask[1] ? 2 : 0) |
-                               (frag.color_mask[2] ? 4 : 0) | (frag.color_mask[3] ? 8 : 0));
-        s.flat = lighting.shade_model == GL_FLAT;
-        s.layout = varying_layout(d.lighting.secondary, false, d.phong);
-        s.num_varyings = s.layout.count;
-        // 3.5.x / GL_PERSPECTIVE_CORRECTION_HINT: GL_FASTEST (or GLSHIM_PRECISION=fast)
-        // interpolates varyings linearly in screen space.
-        s.perspective = !(hints.perspective_correction == GL_FASTEST || precision_setting() == 0);
-        s.point_size = std::clamp(rast.point_size, 1.0f, kMaxPointSize);
-        s.line_width = std::clamp(rast.line_width, 1.0f, kMaxLineWidth);
+        fill_draw_state(*this, d, s);
+        d.num_varyings = s.layout.count;
         if (d.phong) {
             raster::DrawState back = s;
             tnl::setup_phong(*this, s, back);

@@ -134,6 +134,8 @@ GlxContext* create_context(DisplayInfo* d, const FBConfig* config, GlxContext* s
     c->gl.begin_read = hook_begin_read;
     c->gl.end_read = hook_end_read;
     c->gl.double_buffered = config->double_buffered;
+    c->gl.has_depth_buffer = config->depth > 0;
+    c->gl.stencil_bits = config->stencil > 0 ? 8 : 0;  // D24S8: the stencil in the drawable's depth words
     if (config->double_buffered) {
         // 4.2.1 / 4.3.2: a double-buffered context draws and reads the back buffer initially.
         c->gl.frag.draw_buffer = GL_BACK;

@@ -99,10 +99,14 @@ osmesa_context* create(GLenum format, GLint depth, GLint stencil, GLint accum, o
     auto* c = new osmesa_context;
     c->format = format;
     c->depth_bits = depth ? 24 : 0;
-    c->stencil_bits = stencil;
+    // Any stencil request gets the one stencil buffer we have: 8 bits in bits
+    // 24..31 of each depth word (D24S8), as Debian's Mesa gives 8 for any
+    // stencilBits > 0.
+    c->stencil_bits = stencil ? 8 : 0;
     c->accum_bits = accum;
     c->gl.winsys = c;
     c->gl.has_depth_buffer = c->depth_bits > 0;
+    c->gl.stencil_bits = c->stencil_bits;
     c->gl.on_flush = on_flush;
     if (share) dlist::share_lists(c->gl, share->gl);  // display lists shared with `share`
     return c;
@@ -115,8 +119,9 @@ using namespace glshim;
 
 extern "C" {
 
+// Debian's Mesa: OSMesaCreateContext gives 24 depth and 8 stencil bits.
 GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharelist) {
-    return create(format, 24, 0, 0, sharelist);
+    return create(format, 24, 8, 0, sharelist);
 }
 
 GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depthBits, GLint stencilBits,
@@ -126,7 +131,9 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextExt(GLenum format, GLint depth
 
 GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribList, OSMesaContext sharelist) {
     GLenum format = OSMESA_RGBA;
-    int depth = 24, stencil = 8, accum = 0, profile = OSMESA_COMPAT_PROFILE, major = 1, minor = 0;
+    // Debian's Mesa defaults OSMESA_STENCIL_BITS to 0 here (and OSMESA_DEPTH_BITS
+    // to 0 as well; we keep 24 depth bits, as before).
+    int depth = 24, stencil = 0, accum = 0, profile = OSMESA_COMPAT_PROFILE, major = 1, minor = 0;
     for (const int* a = attribList; a && a[0]; a += 2) {
         switch (a[0]) {
             case OSMESA_FORMAT: format = GLenum(a[1]); break;
@@ -239,7 +246,10 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint* width, G
     c->gl.rasterizer.flush();
     if (width) *width = c->width;
     if (height) *height = c->height;
-    if (bytesPerValue) *bytesPerValue = 4;  // 24-bit depth values in 32-bit words, row 0 at the bottom
+    // 24-bit depth values in 32-bit words, row 0 at the bottom; bits 24..31 hold
+    // the stencil index (zero without a stencil buffer), as Debian's Mesa
+    // returns its Z24_S8 words.
+    if (bytesPerValue) *bytesPerValue = 4;
     if (buffer) *buffer = c->fb.depth.data();
     return GL_TRUE;
 }

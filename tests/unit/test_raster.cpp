@@ -791,7 +791,8 @@ TEST(RasterStats, CountsAndPaths) {
     EXPECT_EQ(st.fragments_written, 256u + 10u + 1u);
     const auto paths = r.path_counts();
     ASSERT_EQ(paths.size(), 3u);
-    EXPECT_EQ(paths[0].first, "triangle depth=lequal+write color=all smooth");
+    // The key in words, then the stages of its routine.
+    EXPECT_EQ(paths[0].first, "triangle smooth, depth<=, write [z depth bary smooth write]");
     EXPECT_EQ(paths[0].second, 256u);
     r.reset_stats();
     EXPECT_EQ(r.stats().fragments_tested, 0u);

@@ -1,0 +1,112 @@
+// Interning of fragment routines (one per distinct key, process-wide) and the
+// choice of the instruction set the stages run with.
+#include "fragment/routine.h"
+
+#include <atomic>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <mutex>
+
+namespace glshim::fragment {
+
+namespace {
+
+Isa detect_isa() {
+    if (const char* s = std::getenv("GLSHIM_SIMD")) {
+        if (std::strcmp(s, "scalar") == 0) return Isa::Scalar;
+        if (std::strcmp(s, "sse2") == 0) return Isa::Sse2;
+        if (std::strcmp(s, "avx2") == 0) return __builtin_cpu_supports("avx2") ? Isa::Avx2 : Isa::Sse2;
+    }
+    return __builtin_cpu_supports("avx2") ? Isa::Avx2 : Isa::Sse2;
+}
+
+// Open addressing over the key hash; slots are written once under the mutex
+// and read without it (acquire), so a lookup that hits takes no lock.
+constexpr size_t kSlots = 4096;
+std::atomic<const FragmentRoutine*> g_slots[kSlots];
+std::atomic<const FragmentRoutine*> g_by_id[kMaxRoutineIds];
+std::atomic<int> g_count{0};
+std::mutex g_mutex;
+
+std::string routine_name(const FragmentRoutine& r) {
+    std::string s = describe(r.key);
+    if (r.fused) {
+        s += " [fused]";
+    } else {
+        s += " [";
+        for (int i = 0; i < r.nstages; ++i) {
+            if (i) s += ' ';
+            s += r.stage_names[i];
+        }
+        s += ']';
+    }
+    return s;
+}
+
+}  // namespace
+
+Isa active_isa() {
+    static const Isa isa = detect_isa();
+    return isa;
+}
+
+const char* isa_name(Isa isa) {
+    switch (isa) {
+    case Isa::Scalar: return "scalar";
+    case Isa::Sse2: return "sse2";
+    case Isa::Avx2: return "avx2";
+    }
+    return "?";
+}
+
+const FragmentRoutine* routine_for(const FragmentKey& key) {
+    const uint64_t h = hash(key);
+    size_t i = size_t(h) & (kSlots - 1);
+    for (size_t probe = 0; probe < kSlots; ++probe, i = (i + 1) & (kSlots - 1)) {
+        const FragmentRoutine* r = g_slots[i].load(std::memory_order_acquire);
+        if (!r) break;
+        if (r->key == key) return r;
+    }
+    // Miss: build it under the lock (another thread may have won the race).
+    std::lock_guard<std::mutex> lock(g_mutex);
+    i = size_t(h) & (kSlots - 1);
+    for (size_t probe = 0; probe < kSlots; ++probe, i = (i + 1) & (kSlots - 1)) {
+        const FragmentRoutine* r = g_slots[i].load(std::memory_order_acquire);
+        if (!r) break;
+        if (r->key == key) return r;
+    }
+    auto* r = new FragmentRoutine;  // interned for the life of the process
+    r->key = key;
+    switch (active_isa()) {
+    case Isa::Scalar: isa_scalar::build(*r); break;
+    case Isa::Sse2: isa_sse2::build(*r); break;
+    case Isa::Avx2: isa_avx2::build(*r); break;
+    }
+    const int n = g_count.load(std::memory_order_relaxed);
+    r->id = n < kMaxRoutineIds ? n : kMaxRoutineIds - 1;
+    r->name = routine_name(*r);
+    if (n < kMaxRoutineIds) {
+        g_by_id[n].store(r, std::memory_order_release);
+        g_count.store(n + 1, std::memory_order_relaxed);
+    }
+    if (g_slots[i].load(std::memory_order_relaxed) == nullptr) g_slots[i].store(r, std::memory_order_release);
+    return r;
+}
+
+const FragmentRoutine* routine_by_id(int id) {
+    if (id < 0 || id >= kMaxRoutineIds) return nullptr;
+    return g_by_id[id].load(std::memory_order_acquire);
+}
+
+void run_stages(const raster::Prim& p, const raster::Target& t, FragBlock& b, raster::FragTally& tally) {
+    const FragmentRoutine& r = *p.routine;
+    tally.tested += uint64_t(__builtin_popcountll(b.mask));
+    for (int i = 0; i < r.nstages; ++i) {
+        r.stages[i](p, t, b);
+        if (!b.mask) return;
+    }
+    tally.passed += uint64_t(__builtin_popcountll(b.mask));
+}
+
+}  // namespace glshim::fragment

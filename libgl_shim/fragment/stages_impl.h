@@ -1,0 +1,620 @@
+// The stages of the fragment pipeline, written once over the 64 lanes of a
+// FragBlock and compiled per instruction set (fragment/stages_scalar.cpp,
+// stages_sse2.cpp, stages_avx2.cpp define GLSHIM_ISA_NS and include this file).
+//
+// Rules that keep every build's bytes identical: every lane computes the same
+// IEEE operations in the same order (no fused multiply-add: -ffp-contract=off;
+// no library calls whose result could depend on the CPU: exp is our own
+// polynomial), conversions clamp first, and everything here lives in an
+// ISA-specific anonymous namespace so no inline function compiled for AVX2 can
+// be picked by the linker for another build.
+#ifndef GLSHIM_ISA_NS
+#error "define GLSHIM_ISA_NS before including stages_impl.h"
+#endif
+
+#include <cstdint>
+#include <cstring>
+
+#include "fragment/block.h"
+#include "fragment/routine.h"
+#include "raster/prim.h"
+#include "state/keys.h"
+
+namespace glshim::fragment::GLSHIM_ISA_NS {
+
+namespace {
+
+using raster::Prim;
+using raster::Target;
+constexpr int L = kLanes;
+
+// ------------------------------------------------------------------ helpers
+
+inline float clamp01(float v) {
+    v = v > 0.0f ? v : 0.0f;  // NaN -> 0
+    return v < 1.0f ? v : 1.0f;
+}
+inline float fmin2(float a, float b) { return a < b ? a : b; }
+inline float fmax2(float a, float b) { return a > b ? a : b; }
+
+// 2.14.9: round(c * 255) of the clamped component (ties to even, 2^23 trick).
+inline uint32_t to_unorm8(float c) {
+    float v = clamp01(c) * 255.0f;
+    v = (v + 8388608.0f) - 8388608.0f;
+    return uint32_t(int32_t(v));
+}
+
+inline uint64_t popcount64(uint64_t m) { return uint64_t(__builtin_popcountll(m)); }
+
+// Lane coordinates relative to the primitive's anchor (exact small integers).
+struct LaneXY {
+    alignas(32) float fx[L], fy[L];
+    LaneXY(const Prim& p, const FragBlock& b) {
+        const float x0 = float(b.bx - p.ox), y0 = float(b.by - p.oy);
+        for (int l = 0; l < L; ++l) {
+            fx[l] = x0 + float(l & 7);
+            fy[l] = y0 + float(l >> 3);
+        }
+    }
+};
+
+// Bits of a 64-lane boolean array (1 = set).
+inline uint64_t bits_of(const uint8_t* v) {
+    uint64_t m = 0;
+    for (int r = 0; r < 8; ++r) {
+        uint64_t row;
+        std::memcpy(&row, v + 8 * r, 8);
+        // Each byte is 0 or 1: gather bit 0 of each byte into one byte.
+        row = (row * 0x0102040810204080ull) >> 56;
+        m |= (row & 0xFFull) << (8 * r);
+    }
+    return m;
+}
+
+// Loads the framebuffer words under the block (lanes outside the framebuffer: 0).
+inline void load_block(const uint32_t* base, int width, const FragBlock& b, uint32_t* out) {
+    for (int r = 0; r < 8; ++r) {
+        if (!((b.mask >> (8 * r)) & 0xFFu)) continue;
+        const uint32_t* row = base + size_t(b.by + r) * size_t(width) + size_t(b.bx);
+        if (b.ncols == 8) {
+            std::memcpy(out + 8 * r, row, 8 * sizeof(uint32_t));
+        } else {
+            for (int k = 0; k < 8; ++k) out[8 * r + k] = k < b.ncols ? row[k] : 0u;
+        }
+    }
+}
+
+// Stores the lanes of `mask` (all inside the framebuffer).
+inline void store_block(uint32_t* base, int width, const FragBlock& b, const uint32_t* in, uint64_t mask) {
+    for (int r = 0; r < 8; ++r) {
+        uint32_t rm = uint32_t((mask >> (8 * r)) & 0xFFu);
+        if (!rm) continue;
+        uint32_t* row = base + size_t(b.by + r) * size_t(width) + size_t(b.bx);
+        if (rm == 0xFFu) {
+            std::memcpy(row, in + 8 * r, 8 * sizeof(uint32_t));
+        } else {
+            while (rm) {
+                const int k = __builtin_ctz(rm);
+                row[k] = in[8 * r + k];
+                rm &= rm - 1;
+            }
+        }
+    }
+}
+
+template <CompareFunc F>
+inline bool compare(uint32_t a, uint32_t b) {
+    if constexpr (F == CompareFunc::Never) return false;
+    else if constexpr (F == CompareFunc::Less) return a < b;
+    else if constexpr (F == CompareFunc::Equal) return a == b;
+    else if constexpr (F == CompareFunc::Lequal) return a <= b;
+    else if constexpr (F == CompareFunc::Greater) return a > b;
+    else if constexpr (F == CompareFunc::Notequal) return a != b;
+    else if constexpr (F == CompareFunc::Gequal) return a >= b;
+    else return true;
+}
+
+template <CompareFunc F>
+inline bool comparef(float a, float b) {
+    if constexpr (F == CompareFunc::Never) return false;
+    else if constexpr (F == CompareFunc::Less) return a < b;
+    else if constexpr (F == CompareFunc::Equal) return a == b;
+    else if constexpr (F == CompareFunc::Lequal) return a <= b;
+    else if constexpr (F == CompareFunc::Greater) return a > b;
+    else if constexpr (F == CompareFunc::Notequal) return a != b;
+    else if constexpr (F == CompareFunc::Gequal) return a >= b;
+    else return true;
+}
+
+// e^x for x <= 0 (fog factors): 2^(x log2 e) as 2^n * p(r), |r| <= 1/2, with
+// a degree-6 polynomial for 2^r (relative error < 2e-7); only float adds,
+// multiplies and integer bit operations, so every build agrees.
+inline float exp_neg(float x) {
+    x = x > -87.0f ? x : -87.0f;
+    x = x < 0.0f ? x : 0.0f;
+    const float t = x * 1.44269504f;
+    float nf = t - 0.5f;
+    int32_t n = int32_t(nf);               // truncation towards zero
+    n -= (float(n) > nf) ? 1 : 0;          // floor(t - 1/2) ...
+    n += 1;                                // ... + 1 = round(t) (ties up)
+    const float r = t - float(n);          // in [-1/2, 1/2]
+    float p = 1.53533e-4f;
+    p = p * r + 1.33989e-3f;
+    p = p * r + 9.61844e-3f;
+    p = p * r + 5.55033e-2f;
+    p = p * r + 2.40227e-1f;
+    p = p * r + 6.93147e-1f;
+    p = p * r + 1.0f;
+    const uint32_t bits = uint32_t(n + 127) << 23;
+    float scale;
+    std::memcpy(&scale, &bits, 4);
+    return p * scale;
+}
+
+// ------------------------------------------------------------------ coverage stages
+
+// 3.5.6: polygon stipple, window-relative (x mod 32, y mod 32). Polygons only.
+void stage_polygon_stipple(const Prim& p, const Target&, FragBlock& b) {
+    if (p.kind != raster::PrimKind::Triangle) return;
+    const uint32_t* pat = p.params->polygon_stipple;
+    uint64_t keep = 0;
+    const int sh = b.bx & 31;  // blocks are 8-aligned: the 8 bits never wrap
+    for (int r = 0; r < 8; ++r) {
+        const uint32_t row = pat[(b.by + r) & 31];
+        keep |= uint64_t((row >> sh) & 0xFFu) << (8 * r);
+    }
+    b.mask &= keep;
+}
+
+// ------------------------------------------------------------------ interpolation
+
+// Window depth of each lane, 24-bit (see raster/setup.cpp: z0 + floor(z + 1/2)).
+void stage_depth_interp(const Prim& p, const Target&, FragBlock& b) {
+    const LaneXY xy(p, b);
+    const float a = p.z.a, dx = p.z.dx, dy = p.z.dy;
+    const int32_t z0 = p.z0;
+    for (int l = 0; l < L; ++l) {
+        float d = ((a + dy * xy.fy[l]) + dx * xy.fx[l]) + 0.5f;
+        d = d > -33554432.0f ? d : -33554432.0f;
+        d = d < 33554432.0f ? d : 33554432.0f;
+        int32_t t = int32_t(d);
+        t -= (float(t) > d) ? 1 : 0;
+        int32_t z = z0 + t;
+        z = z > 0 ? z : 0;
+        z = z < int32_t(kDepthMax) ? z : int32_t(kDepthMax);
+        b.z[l] = uint32_t(z);
+    }
+}
+
+// 3.5.1 eq. 3.4: perspective-correct barycentrics p1 = q1 / s, p2 = q2 / s.
+template <bool Persp>
+void stage_bary(const Prim& p, const Target&, FragBlock& b) {
+    const LaneXY xy(p, b);
+    if (Persp && !p.affine) {
+        for (int l = 0; l < L; ++l) {
+            const float inv = 1.0f / ((p.s.a + p.s.dy * xy.fy[l]) + p.s.dx * xy.fx[l]);
+            b.p1[l] = ((p.q1.a + p.q1.dy * xy.fy[l]) + p.q1.dx * xy.fx[l]) * inv;
+            b.p2[l] = ((p.q2.a + p.q2.dy * xy.fy[l]) + p.q2.dx * xy.fx[l]) * inv;
+        }
+    } else {
+        for (int l = 0; l < L; ++l) {
+            b.p1[l] = (p.q1.a + p.q1.dy * xy.fy[l]) + p.q1.dx * xy.fx[l];
+            b.p2[l] = (p.q2.a + p.q2.dy * xy.fy[l]) + p.q2.dx * xy.fx[l];
+        }
+    }
+}
+
+inline void interp(const Prim& p, const FragBlock& b, int i, float* out) {
+    const int n = p.nvar;
+    const float v0 = p.var[i], d1 = p.var[n + i], d2 = p.var[2 * n + i];
+    for (int l = 0; l < L; ++l) out[l] = (v0 + b.p1[l] * d1) + b.p2[l] * d2;
+}
+
+// 2.14.7: the provoking vertex's colour for every fragment.
+void stage_color_flat(const Prim& p, const Target&, FragBlock& b) {
+    for (int c = 0; c < 4; ++c) {
+        const float v = p.var[c];
+        for (int l = 0; l < L; ++l) b.color[c][l] = v;
+    }
+}
+
+// Interpolated colour (and the other varyings the later stages read).
+void stage_color_smooth(const Prim& p, const Target&, FragBlock& b) {
+    for (int c = 0; c < 4; ++c) interp(p, b, c, b.color[c]);
+}
+
+// Every varying past the colour (colour sum, fog, Phong).
+void stage_varyings(const Prim& p, const Target&, FragBlock& b) {
+    for (int i = 4; i < p.nvar; ++i) interp(p, b, i, b.var[i]);
+}
+
+// GL_PHONG_WIN: the colour from the lighting equation (tnl/phong.cpp).
+void stage_phong(const Prim& p, const Target&, FragBlock& b) {
+    for (int c = 0; c < 4; ++c) interp(p, b, c, b.var[c]);
+    p.params->shade(p.params->shade_user, b);
+}
+
+// 3.9: colour sum, primary + secondary RGB.
+void stage_color_sum(const Prim& p, const Target&, FragBlock& b) {
+    const int s = p.state->layout.secondary;
+    for (int c = 0; c < 3; ++c) {
+        const float* sec = b.var[s + c];
+        for (int l = 0; l < L; ++l) b.color[c][l] = clamp01(b.color[c][l] + sec[l]);
+    }
+}
+
+// 3.10: fog. The varying is the fog coordinate c (factor per fragment) or,
+// per vertex, the factor f itself.
+template <FogMode M, bool PerVertex>
+void stage_fog(const Prim& p, const Target&, FragBlock& b) {
+    const FragmentParams& fp = *p.params;
+    const float* v = b.var[p.state->layout.fog];
+    alignas(32) float f[L];
+    if constexpr (PerVertex) {
+        for (int l = 0; l < L; ++l) f[l] = clamp01(v[l]);
+    } else if constexpr (M == FogMode::Linear) {
+        const float e = fp.fog_end, sc = fp.fog_scale;
+        for (int l = 0; l < L; ++l) f[l] = clamp01((e - v[l]) * sc);
+    } else if constexpr (M == FogMode::Exp) {
+        const float d = fp.fog_density;
+        for (int l = 0; l < L; ++l) f[l] = clamp01(exp_neg(-(d * v[l])));
+    } else {
+        const float d = fp.fog_density;
+        for (int l = 0; l < L; ++l) {
+            const float dc = d * v[l];
+            f[l] = clamp01(exp_neg(-(dc * dc)));
+        }
+    }
+    // C' = f C + (1 - f) C_f (RGB; alpha unchanged).
+    for (int c = 0; c < 3; ++c) {
+        const float cf = fp.fog_color[c];
+        for (int l = 0; l < L; ++l) b.color[c][l] = f[l] * b.color[c][l] + (1.0f - f[l]) * cf;
+    }
+}
+
+// 3.11 (antialiasing application): alpha times coverage.
+void stage_coverage(const Prim& p, const Target&, FragBlock& b) {
+    if (!p.coverage) return;
+    for (int l = 0; l < L; ++l) b.color[3][l] = b.color[3][l] * b.coverage[l];
+}
+
+// ------------------------------------------------------------------ tests
+
+// 4.1.4: alpha test against the reference (both in [0,1]).
+template <CompareFunc F>
+void stage_alpha(const Prim& p, const Target&, FragBlock& b) {
+    const float ref = p.params->alpha_ref;
+    alignas(32) uint8_t pass[L];
+    for (int l = 0; l < L; ++l) pass[l] = comparef<F>(clamp01(b.color[3][l]), ref) ? 1 : 0;
+    b.mask &= bits_of(pass);
+}
+
+inline bool stencil_compare(CompareFunc f, uint32_t ref, uint32_t s) {
+    switch (f) {
+    case CompareFunc::Never: return false;
+    case CompareFunc::Less: return ref < s;
+    case CompareFunc::Equal: return ref == s;
+    case CompareFunc::Lequal: return ref <= s;
+    case CompareFunc::Greater: return ref > s;
+    case CompareFunc::Notequal: return ref != s;
+    case CompareFunc::Gequal: return ref >= s;
+    case CompareFunc::Always: return true;
+    }
+    return true;
+}
+
+// 4.1.5: the new stencil value under an op (8 bits).
+inline uint32_t stencil_apply(StencilOp op, uint32_t s, uint32_t ref) {
+    switch (op) {
+    case StencilOp::Keep: return s;
+    case StencilOp::Zero: return 0;
+    case StencilOp::Replace: return ref;
+    case StencilOp::Incr: return s < 255u ? s + 1 : 255u;
+    case StencilOp::Decr: return s > 0u ? s - 1 : 0u;
+    case StencilOp::Invert: return ~s & 0xFFu;
+    case StencilOp::IncrWrap: return (s + 1) & 0xFFu;
+    case StencilOp::DecrWrap: return (s - 1) & 0xFFu;
+    }
+    return s;
+}
+
+// 4.1.5 + 4.1.6: stencil test, depth test, then the stencil op of each
+// outcome and the depth write, in that order; the depth/stencil words change
+// only for fragments that reached the tests.
+template <bool Stencil, CompareFunc DF, bool ZW>
+void stage_stencil_depth(const Prim& p, const Target& t, FragBlock& b) {
+    const uint64_t in = b.mask;
+    load_block(t.depth, t.width, b, b.dst_depth);
+    alignas(32) uint8_t zpass[L];
+    for (int l = 0; l < L; ++l) zpass[l] = compare<DF>(b.z[l], b.dst_depth[l] & kDepthMax) ? 1 : 0;
+    const uint64_t zp = bits_of(zpass);
+    if constexpr (!Stencil) {
+        const uint64_t out = in & zp;
+        b.mask = out;
+        if constexpr (ZW) {
+            if (out) {
+                alignas(32) uint32_t w[L];
+                for (int l = 0; l < L; ++l) w[l] = (b.dst_depth[l] & ~kDepthMax) | b.z[l];
+                store_block(t.depth, t.width, b, w, out);
+            }
+        }
+    } else {
+        const FragmentKey& k = p.routine->key;
+        const FragmentParams& fp = *p.params;
+        const uint32_t ref = fp.stencil_ref, vm = fp.stencil_value_mask, wm = fp.stencil_write_mask;
+        const uint32_t rm = ref & vm;
+        uint64_t sp = 0;
+        for (uint64_t m = in; m; m &= m - 1) {
+            const int l = __builtin_ctzll(m);
+            const uint32_t s = b.dst_depth[l] >> kStencilShift;
+            if (stencil_compare(k.stencil_func, rm, s & vm)) sp |= uint64_t(1) << l;
+        }
+        const uint64_t fail = in & ~sp, zfail = in & sp & ~zp, pass = in & sp & zp;
+        alignas(32) uint32_t w[L];
+        for (uint64_t m = in; m; m &= m - 1) {
+            const int l = __builtin_ctzll(m);
+            const uint64_t bit = uint64_t(1) << l;
+            const uint32_t word = b.dst_depth[l];
+            const uint32_t s = word >> kStencilShift;
+            const StencilOp op = (fail & bit) ? k.stencil_fail : (zfail & bit) ? k.stencil_zfail : k.stencil_zpass;
+            const uint32_t ns = (s & ~wm) | (stencil_apply(op, s, ref) & wm);
+            uint32_t z = word & kDepthMax;
+            if (ZW && (pass & bit)) z = b.z[l];
+            w[l] = (ns << kStencilShift) | z;
+        }
+        store_block(t.depth, t.width, b, w, in);
+        b.mask = pass;
+    }
+}
+
+// ------------------------------------------------------------------ blending
+
+inline void load_dst_color(const Target& t, FragBlock& b, float dst[4][L]) {
+    load_block(t.color, t.width, b, b.dst_color);
+    for (int c = 0; c < 4; ++c)
+        for (int l = 0; l < L; ++l) dst[c][l] = float((b.dst_color[l] >> (8 * c)) & 0xFFu) / 255.0f;
+}
+
+// One blend factor for channel c (0..2 RGB, 3 alpha) of every lane (table 4.1/4.2).
+inline void blend_factor(BlendFactor f, int c, const float src[4][L], const float dst[4][L], const float* cc,
+                         float* out) {
+    switch (f) {
+    case BlendFactor::Zero: for (int l = 0; l < L; ++l) out[l] = 0.0f; break;
+    case BlendFactor::One: for (int l = 0; l < L; ++l) out[l] = 1.0f; break;
+    case BlendFactor::SrcColor: for (int l = 0; l < L; ++l) out[l] = src[c][l]; break;
+    case BlendFactor::OneMinusSrcColor: for (int l = 0; l < L; ++l) out[l] = 1.0f - src[c][l]; break;
+    case BlendFactor::DstColor: for (int l = 0; l < L; ++l) out[l] = dst[c][l]; break;
+    case BlendFactor::OneMinusDstColor: for (int l = 0; l < L; ++l) out[l] = 1.0f - dst[c][l]; break;
+    case BlendFactor::SrcAlpha: for (int l = 0; l < L; ++l) out[l] = src[3][l]; break;
+    case BlendFactor::OneMinusSrcAlpha: for (int l = 0; l < L; ++l) out[l] = 1.0f - src[3][l]; break;
+    case BlendFactor::DstAlpha: for (int l = 0; l < L; ++l) out[l] = dst[3][l]; break;
+    case BlendFactor::OneMinusDstAlpha: for (int l = 0; l < L; ++l) out[l] = 1.0f - dst[3][l]; break;
+    case BlendFactor::SrcAlphaSaturate:
+        // RGB: min(A_s, 1 - A_d); alpha: 1.
+        if (c == 3) {
+            for (int l = 0; l < L; ++l) out[l] = 1.0f;
+        } else {
+            for (int l = 0; l < L; ++l) out[l] = fmin2(src[3][l], 1.0f - dst[3][l]);
+        }
+        break;
+    case BlendFactor::ConstColor: for (int l = 0; l < L; ++l) out[l] = cc[c]; break;
+    case BlendFactor::OneMinusConstColor: for (int l = 0; l < L; ++l) out[l] = 1.0f - cc[c]; break;
+    case BlendFactor::ConstAlpha: for (int l = 0; l < L; ++l) out[l] = cc[3]; break;
+    case BlendFactor::OneMinusConstAlpha: for (int l = 0; l < L; ++l) out[l] = 1.0f - cc[3]; break;
+    }
+}
+
+// 4.1.7, any factors and equation.
+void stage_blend_generic(const Prim& p, const Target& t, FragBlock& b) {
+    const FragmentKey& k = p.routine->key;
+    alignas(32) float dst[4][L];
+    load_dst_color(t, b, dst);
+    for (int c = 0; c < 4; ++c)
+        for (int l = 0; l < L; ++l) b.color[c][l] = clamp01(b.color[c][l]);
+    const float* cc = p.params->blend_color;
+    alignas(32) float sf[L], df[L], res[4][L];
+    for (int c = 0; c < 4; ++c) {
+        const BlendFactor fs = c < 3 ? k.src_rgb : k.src_alpha, fd = c < 3 ? k.dst_rgb : k.dst_alpha;
+        const float* s = b.color[c];
+        const float* d = dst[c];
+        float* o = res[c];
+        switch (k.blend_equation) {
+        case BlendEquation::Min: for (int l = 0; l < L; ++l) o[l] = fmin2(s[l], d[l]); break;
+        case BlendEquation::Max: for (int l = 0; l < L; ++l) o[l] = fmax2(s[l], d[l]); break;
+        default:
+            blend_factor(fs, c, b.color, dst, cc, sf);
+            blend_factor(fd, c, b.color, dst, cc, df);
+            if (k.blend_equation == BlendEquation::Add) {
+                for (int l = 0; l < L; ++l) o[l] = clamp01(s[l] * sf[l] + d[l] * df[l]);
+            } else if (k.blend_equation == BlendEquation::Subtract) {
+                for (int l = 0; l < L; ++l) o[l] = clamp01(s[l] * sf[l] - d[l] * df[l]);
+            } else {
+                for (int l = 0; l < L; ++l) o[l] = clamp01(d[l] * df[l] - s[l] * sf[l]);
+            }
+            break;
+        }
+    }
+    std::memcpy(b.color, res, sizeof(res));
+}
+
+// The commonest blend: SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ADD for all channels.
+void stage_blend_src_alpha(const Prim&, const Target& t, FragBlock& b) {
+    alignas(32) float dst[4][L];
+    load_dst_color(t, b, dst);
+    alignas(32) float a[L];
+    for (int l = 0; l < L; ++l) a[l] = clamp01(b.color[3][l]);
+    for (int c = 0; c < 4; ++c)
+        for (int l = 0; l < L; ++l)
+            b.color[c][l] = clamp01(clamp01(b.color[c][l]) * a[l] + dst[c][l] * (1.0f - a[l]));
+}
+
+// ------------------------------------------------------------------ writes
+
+inline void pack_colors(const FragBlock& b, uint32_t* w) {
+    for (int l = 0; l < L; ++l)
+        w[l] = to_unorm8(b.color[0][l]) | (to_unorm8(b.color[1][l]) << 8) | (to_unorm8(b.color[2][l]) << 16) |
+               (to_unorm8(b.color[3][l]) << 24);
+}
+
+// 4.1.9 logic op on the packed words (every channel), 0..15 = CLEAR .. SET.
+inline uint32_t logic(uint8_t op, uint32_t s, uint32_t d) {
+    switch (op) {
+    case 0: return 0u;
+    case 1: return s & d;
+    case 2: return s & ~d;
+    case 3: return s;
+    case 4: return ~s & d;
+    case 5: return d;
+    case 6: return s ^ d;
+    case 7: return s | d;
+    case 8: return ~(s | d);
+    case 9: return ~(s ^ d);
+    case 10: return ~d;
+    case 11: return s | ~d;
+    case 12: return ~s;
+    case 13: return ~s | d;
+    case 14: return ~(s & d);
+    default: return ~0u;
+    }
+}
+
+// 4.1.9 - 4.2.2: (logic op,) colour mask and the write of the surviving lanes.
+// (4.1.8 dithering: with 8 bits per channel every colour is exactly
+// representable after rounding, so GL_DITHER changes nothing.)
+template <MaskClass M, bool Logic>
+void stage_write(const Prim& p, const Target& t, FragBlock& b) {
+    alignas(32) uint32_t w[L];
+    pack_colors(b, w);
+    constexpr bool needs_dst = Logic || M == MaskClass::Partial;
+    if constexpr (needs_dst) {
+        if (!Logic || M != MaskClass::Partial) load_block(t.color, t.width, b, b.dst_color);
+        // (blending loaded dst_color already when it ran; loading again is harmless)
+        if constexpr (Logic) {
+            const uint8_t op = p.routine->key.logic_op;
+            for (int l = 0; l < L; ++l) w[l] = logic(op, w[l], b.dst_color[l]);
+        }
+        if constexpr (M == MaskClass::Partial) {
+            const uint32_t wb = p.params->color_write_bits;
+            for (int l = 0; l < L; ++l) w[l] = (b.dst_color[l] & ~wb) | (w[l] & wb);
+        }
+    }
+    store_block(t.color, t.width, b, w, b.mask);
+}
+
+// Depth/stencil tests without colour writes keep the mask as it is: nothing to do.
+
+// ------------------------------------------------------------------ composition
+
+template <bool S, CompareFunc F>
+StageFn stencil_depth_zw(bool zw) {
+    return zw ? &stage_stencil_depth<S, F, true> : &stage_stencil_depth<S, F, false>;
+}
+
+template <bool S>
+StageFn stencil_depth_fn(CompareFunc f, bool zw) {
+    switch (f) {
+    case CompareFunc::Never: return stencil_depth_zw<S, CompareFunc::Never>(zw);
+    case CompareFunc::Less: return stencil_depth_zw<S, CompareFunc::Less>(zw);
+    case CompareFunc::Equal: return stencil_depth_zw<S, CompareFunc::Equal>(zw);
+    case CompareFunc::Lequal: return stencil_depth_zw<S, CompareFunc::Lequal>(zw);
+    case CompareFunc::Greater: return stencil_depth_zw<S, CompareFunc::Greater>(zw);
+    case CompareFunc::Notequal: return stencil_depth_zw<S, CompareFunc::Notequal>(zw);
+    case CompareFunc::Gequal: return stencil_depth_zw<S, CompareFunc::Gequal>(zw);
+    case CompareFunc::Always: return stencil_depth_zw<S, CompareFunc::Always>(zw);
+    }
+    return nullptr;
+}
+
+StageFn alpha_fn(CompareFunc f) {
+    switch (f) {
+    case CompareFunc::Never: return &stage_alpha<CompareFunc::Never>;
+    case CompareFunc::Less: return &stage_alpha<CompareFunc::Less>;
+    case CompareFunc::Equal: return &stage_alpha<CompareFunc::Equal>;
+    case CompareFunc::Lequal: return &stage_alpha<CompareFunc::Lequal>;
+    case CompareFunc::Greater: return &stage_alpha<CompareFunc::Greater>;
+    case CompareFunc::Notequal: return &stage_alpha<CompareFunc::Notequal>;
+    case CompareFunc::Gequal: return &stage_alpha<CompareFunc::Gequal>;
+    case CompareFunc::Always: return nullptr;
+    }
+    return nullptr;
+}
+
+StageFn fog_fn(FogMode m, bool per_vertex) {
+    if (per_vertex) return &stage_fog<FogMode::Linear, true>;
+    switch (m) {
+    case FogMode::Linear: return &stage_fog<FogMode::Linear, false>;
+    case FogMode::Exp: return &stage_fog<FogMode::Exp, false>;
+    case FogMode::Exp2: return &stage_fog<FogMode::Exp2, false>;
+    default: return nullptr;
+    }
+}
+
+StageFn write_fn(MaskClass m, bool logic) {
+    if (m == MaskClass::None) return nullptr;
+    if (logic) return m == MaskClass::All ? &stage_write<MaskClass::All, true> : &stage_write<MaskClass::Partial, true>;
+    return m == MaskClass::All ? &stage_write<MaskClass::All, false> : &stage_write<MaskClass::Partial, false>;
+}
+
+struct Builder {
+    FragmentRoutine& r;
+    void add(StageFn f, const char* name) {
+        if (!f || r.nstages >= kMaxStages) return;
+        r.stages[r.nstages] = f;
+        r.stage_names[r.nstages] = name;
+        ++r.nstages;
+    }
+};
+
+}  // namespace
+
+// The stage list of r.key in chapter 4.1 order. Depth and stencil run before
+// the colour is computed when nothing before them can discard a fragment
+// (no alpha test): the result is the same, the shading of hidden fragments
+// is skipped.
+void build(FragmentRoutine& r) {
+    const FragmentKey& k = r.key;
+    Builder b{r};
+    r.nstages = 0;
+    if (k.polygon_stipple) b.add(&stage_polygon_stipple, "stipple");
+    const bool colour = k.color != MaskClass::None || k.alpha_func != CompareFunc::Always;
+    const bool tests = k.depth || k.stencil;
+    StageFn sd = nullptr;
+    if (tests) sd = k.stencil ? stencil_depth_fn<true>(k.depth_func, k.depth_write)
+                              : stencil_depth_fn<false>(k.depth_func, k.depth_write);
+    const bool early = !k.kills_before_depth();
+    if (tests && early) {
+        b.add(&stage_depth_interp, "z");
+        b.add(sd, k.stencil ? "stencil+depth" : "depth");
+    }
+    if (colour) {
+        const bool needs_bary = k.shade != ShadeKind::Flat || k.color_sum || k.fog != FogMode::Off;
+        if (needs_bary) b.add(k.perspective ? &stage_bary<true> : &stage_bary<false>, "bary");
+        if (k.shade == ShadeKind::Phong) {
+            b.add(&stage_varyings, "varyings");
+            b.add(&stage_phong, "phong");
+        } else {
+            if (k.color_sum || k.fog != FogMode::Off) b.add(&stage_varyings, "varyings");
+            b.add(k.shade == ShadeKind::Flat ? &stage_color_flat : &stage_color_smooth,
+                  k.shade == ShadeKind::Flat ? "flat" : "smooth");
+        }
+        if (k.color_sum) b.add(&stage_color_sum, "color_sum");
+        if (k.fog != FogMode::Off) b.add(fog_fn(k.fog, k.fog_per_vertex), "fog");
+        if (k.coverage) b.add(&stage_coverage, "coverage");
+        if (k.alpha_func != CompareFunc::Always) b.add(alpha_fn(k.alpha_func), "alpha");
+    }
+    if (tests && !early) {
+        b.add(&stage_depth_interp, "z");
+        b.add(sd, k.stencil ? "stencil+depth" : "depth");
+    }
+    if (k.blend) {
+        const bool std_blend = k.blend_equation == BlendEquation::Add && k.src_rgb == BlendFactor::SrcAlpha &&
+                               k.src_alpha == BlendFactor::SrcAlpha && k.dst_rgb == BlendFactor::OneMinusSrcAlpha &&
+                               k.dst_alpha == BlendFactor::OneMinusSrcAlpha;
+        b.add(std_blend ? &stage_blend_src_alpha : &stage_blend_generic, "blend");
+    }
+    b.add(write_fn(k.color, k.logic), k.logic ? "logic+write" : "write");
+    r.entry = &run_stages;
+    r.fused = false;
+}
+
+}  // namespace glshim::fragment::GLSHIM_ISA_NS

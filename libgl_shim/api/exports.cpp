@@ -46,6 +46,13 @@ std::vector<Entry> build_table() {
 #define GL_API(ret, name, params, args, status) GLSHIM_ENTRY_##status(name)
 #include "api/gl_api.inc"
 #undef GL_API
+    // The entry points of the extensions GL_EXTENSIONS names under their EXT
+    // names (GL_EXT_blend_color, _blend_minmax / _blend_subtract,
+    // _blend_func_separate): the same functions as the GL 1.4 core ones.
+    // Resolved through glXGetProcAddress / OSMesaGetProcAddress only.
+    t.push_back({"glBlendColorEXT", reinterpret_cast<void*>(&::glBlendColor)});
+    t.push_back({"glBlendEquationEXT", reinterpret_cast<void*>(&::glBlendEquation)});
+    t.push_back({"glBlendFuncSeparateEXT", reinterpret_cast<void*>(&::glBlendFuncSeparate)});
     for (auto& e : extra_exports()) t.push_back({e.first, e.second});
     for (auto& e : glx_exports()) t.push_back({e.first, e.second});
     std::sort(t.begin(), t.end(), [](const Entry& a, const Entry& b) { return std::strcmp(a.name, b.name) < 0; });

@@ -8,6 +8,7 @@
 #include "api/api_util.h"
 #include "api/arrays.h"
 #include "api/attrib.h"
+#include "api/vertex_features.h"
 #include "dlist/display_list.h"
 #include "state/enables.h"
 
@@ -241,6 +242,14 @@ bool query(Context& c, GLenum pname, Values& out) {
         case GL_TEXTURE_COORD_ARRAY_STRIDE: return ints({double(c.arrays.texcoord.stride)});
         case GL_EDGE_FLAG_ARRAY_STRIDE: return ints({double(c.arrays.edge_flag.stride)});
         default: break;
+    }
+    // GL 1.4 point parameters, current secondary colour and fog coordinate,
+    // their arrays (api/vertex_features.cpp)
+    VertexFeatureValues vf;
+    if (query_vertex_feature(c, pname, vf)) {
+        out.kind = vf.is_color ? Kind::Color : (vf.is_float ? Kind::Float : Kind::Int);
+        for (int i = 0; i < vf.n; ++i) out.add(vf.v[i]);
+        return true;
     }
     if (bool* flag = enable_flag(c, pname)) return boolean(*flag);
     if (bool* flag = client_array_flag(c, pname)) return boolean(*flag);

@@ -36,7 +36,8 @@ constexpr int kMaxMiscEnables = 64;
 
 // glGetString(GL_VERSION) names only what is implemented (README: what works).
 inline constexpr const char kVersionString[] = "1.0 glshim 0.1";
-inline constexpr const char kExtensionsString[] = "GL_WIN_phong_shading";
+inline constexpr const char kExtensionsString[] =
+    "GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax GL_EXT_blend_subtract GL_WIN_phong_shading";
 
 // A matrix stack (2.11.2). top() is the current matrix.
 struct MatrixStack {

@@ -1,0 +1,378 @@
+#include "scenes.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace glshim::bench {
+namespace {
+
+// ---- shared helpers ------------------------------------------------------------
+
+constexpr int kFillQuads = 10;
+
+// A smooth colour per corner k (0..3) of quad i, all different.
+void corner_rgb(int i, int k, float rgb[3]) {
+    rgb[0] = 0.15f + 0.7f * float((i + k) % 4) / 3.0f;
+    rgb[1] = 0.15f + 0.7f * float((3 * i + 2 * k) % 5) / 4.0f;
+    rgb[2] = 0.15f + 0.7f * float((2 * i + 3 * k) % 7) / 6.0f;
+}
+
+void clear_state(SceneContext& c) {
+    const GLDispatch& gl = c.gl;
+    gl.glViewport(0, 0, c.width, c.height);
+    gl.glClearColor(0.1f, 0.1f, 0.15f, 1.0f);
+    gl.glClearDepth(1.0);
+    gl.glMatrixMode(GL_PROJECTION);
+    gl.glLoadIdentity();
+    gl.glMatrixMode(GL_MODELVIEW);
+    gl.glLoadIdentity();
+}
+
+// The symmetric frustum of the window's aspect, near plane at 1.
+constexpr float kFrustumTop = 0.375f;
+float frustum_right(const SceneContext& c) { return kFrustumTop * float(c.width) / float(c.height); }
+void perspective(SceneContext& c, float far_plane) {
+    const GLDispatch& gl = c.gl;
+    gl.glMatrixMode(GL_PROJECTION);
+    gl.glLoadIdentity();
+    const float r = frustum_right(c);
+    gl.glFrustum(-r, r, -kFrustumTop, kFrustumTop, 1.0, far_plane);
+    gl.glMatrixMode(GL_MODELVIEW);
+    gl.glLoadIdentity();
+}
+
+// ---- clear -------------------------------------------------------------------------
+
+void clear_setup(SceneContext& c) { clear_state(c); }
+void clear_frame(SceneContext& c) { c.gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); }
+
+// ---- fill and its variants ------------------------------------------------------
+// Ten quads covering the whole viewport, drawn back to front (each nearer than
+// the one before), so every fragment of every quad passes GL_LESS and is written:
+// 10 x width x height fragments a frame.
+
+enum class FillAlpha { opaque, blend, test };
+
+void fill_quads_ndc(SceneContext& c, FillAlpha mode) {
+    const GLDispatch& gl = c.gl;
+    static const float xy[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    static const float test_alpha[4] = {0.0f, 0.5f, 1.0f, 0.5f};
+    gl.glBegin(GL_QUADS);
+    for (int i = 0; i < kFillQuads; ++i) {
+        const float z = 0.9f - 0.18f * float(i);
+        for (int k = 0; k < 4; ++k) {
+            float rgb[3];
+            corner_rgb(i, k, rgb);
+            float a = 1.0f;
+            if (mode == FillAlpha::blend) a = 0.35f + 0.1f * float(k);
+            if (mode == FillAlpha::test) a = test_alpha[(i + k) % 4];
+            gl.glColor4f(rgb[0], rgb[1], rgb[2], a);
+            gl.glVertex3f(xy[k][0], xy[k][1], z);
+        }
+    }
+    gl.glEnd();
+}
+
+void fill_common_setup(SceneContext& c) {
+    clear_state(c);
+    const GLDispatch& gl = c.gl;
+    gl.glShadeModel(GL_SMOOTH);
+    gl.glEnable(GL_DEPTH_TEST);
+    gl.glDepthFunc(GL_LESS);
+}
+
+void fill_setup(SceneContext& c) { fill_common_setup(c); }
+void fill_frame(SceneContext& c) {
+    c.gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    fill_quads_ndc(c, FillAlpha::opaque);
+}
+
+void fill_blend_setup(SceneContext& c) {
+    fill_common_setup(c);
+    c.gl.glEnable(GL_BLEND);
+    c.gl.glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+}
+void fill_blend_frame(SceneContext& c) {
+    c.gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    fill_quads_ndc(c, FillAlpha::blend);
+}
+
+// Alpha 0, 0.5, 1, 0.5 at the corners (rotated per quad) against GL_GREATER
+// 0.3 drops part of each quad; the stencil counts the fragments written to a
+// pixel and GL_GEQUAL 5 stops accepting after six. Alpha test before stencil,
+// stencil incremented only on depth pass.
+void fill_alpha_stencil_setup(SceneContext& c) {
+    fill_common_setup(c);
+    const GLDispatch& gl = c.gl;
+    gl.glClearStencil(0);
+    gl.glEnable(GL_ALPHA_TEST);
+    gl.glAlphaFunc(GL_GREATER, 0.3f);
+    gl.glEnable(GL_STENCIL_TEST);
+    gl.glStencilFunc(GL_GEQUAL, 5, 0xff);
+    gl.glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+}
+void fill_alpha_stencil_frame(SceneContext& c) {
+    c.gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    fill_quads_ndc(c, FillAlpha::test);
+}
+
+// Fog needs eye distances that vary over a quad: each quad is a plane that
+// recedes from the bottom of the screen (eye depth d) to the top (d + 10), cut
+// so that it projects exactly onto the viewport. Not beyond it: a clipped quad
+// is split along the other diagonal by llvmpipe (it clips the quad as a
+// polygon, then fans it), which makes the images differ where colours are not
+// affine. Linear fog from 1 to 18.
+void fill_persp_setup(SceneContext& c) {
+    fill_common_setup(c);
+    perspective(c, 40.0f);
+}
+void fill_fog_setup(SceneContext& c) {
+    fill_persp_setup(c);
+    const GLDispatch& gl = c.gl;
+    static const float fog_colour[4] = {0.6f, 0.62f, 0.7f, 1.0f};
+    gl.glEnable(GL_FOG);
+    gl.glFogi(GL_FOG_MODE, GL_LINEAR);
+    gl.glFogf(GL_FOG_START, 1.0f);
+    gl.glFogf(GL_FOG_END, 18.0f);
+    gl.glFogfv(GL_FOG_COLOR, fog_colour);
+}
+// Also the frame of fill_persp: the same quads without fog (fill_fog against
+// fill_persp is the cost of fog alone; fill_persp against fill the cost of
+// perspective-correct interpolation and clipping).
+void fill_fog_frame(SceneContext& c) {
+    const GLDispatch& gl = c.gl;
+    gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const float r = frustum_right(c), t = kFrustumTop;
+    static const float sx[4] = {-1, 1, 1, -1}, sy[4] = {-1, -1, 1, 1};
+    gl.glBegin(GL_QUADS);
+    for (int i = 0; i < kFillQuads; ++i) {
+        const float bottom = 7.0f - 0.5f * float(i), top = bottom + 10.0f;
+        for (int k = 0; k < 4; ++k) {
+            float rgb[3];
+            corner_rgb(i, k, rgb);
+            const float d = sy[k] < 0 ? bottom : top;
+            gl.glColor4f(rgb[0], rgb[1], rgb[2], 1.0f);
+            gl.glVertex3f(sx[k] * r * d, sy[k] * t * d, -d);
+        }
+    }
+    gl.glEnd();
+}
+
+// ---- tiny triangles ---------------------------------------------------------------
+// The viewport cut into 4x4-pixel cells, each split into two triangles of 8
+// pixels (98,304 triangles at 1024x768), smooth colours, no depth test, drawn
+// from vertex arrays with one glDrawArrays(GL_TRIANGLES).
+
+struct TinyData {
+    std::vector<float> xy;
+    std::vector<uint8_t> rgba;
+    int count = 0;
+};
+TinyData g_tiny;
+
+void tiny_setup(SceneContext& c) {
+    clear_state(c);
+    const GLDispatch& gl = c.gl;
+    gl.glMatrixMode(GL_PROJECTION);
+    gl.glOrtho(0, c.width, 0, c.height, -1, 1);
+    gl.glMatrixMode(GL_MODELVIEW);
+    gl.glShadeModel(GL_SMOOTH);
+    TinyData& d = g_tiny;
+    d.xy.clear();
+    d.rgba.clear();
+    const int cell = 4;
+    auto vertex = [&](int x, int y) {
+        d.xy.push_back(float(x));
+        d.xy.push_back(float(y));
+        d.rgba.push_back(uint8_t(x * 255 / c.width));
+        d.rgba.push_back(uint8_t(y * 255 / c.height));
+        d.rgba.push_back(uint8_t(((x / cell + y / cell) * 37) & 0xff));
+        d.rgba.push_back(255);
+    };
+    for (int y = 0; y + cell <= c.height; y += cell)
+        for (int x = 0; x + cell <= c.width; x += cell) {
+            vertex(x, y), vertex(x + cell, y), vertex(x, y + cell);
+            vertex(x + cell, y), vertex(x + cell, y + cell), vertex(x, y + cell);
+        }
+    d.count = int(d.xy.size() / 2);
+    gl.glVertexPointer(2, GL_FLOAT, 0, d.xy.data());
+    gl.glColorPointer(4, GL_UNSIGNED_BYTE, 0, d.rgba.data());
+    gl.glEnableClientState(GL_VERTEX_ARRAY);
+    gl.glEnableClientState(GL_COLOR_ARRAY);
+}
+void tiny_frame(SceneContext& c) {
+    c.gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    c.gl.glDrawArrays(GL_TRIANGLES, 0, g_tiny.count);
+}
+
+// ---- lit spheres ------------------------------------------------------------------
+// The unit sphere by recursive subdivision of a tetrahedron, level 6: 4 * 4^6 =
+// 16,384 triangles, drawn in immediate mode (glNormal3fv + glVertex3fv per
+// vertex, one glBegin(GL_TRIANGLES)), smooth, depth-tested, glFrustum.
+
+std::vector<float> g_sphere;  // x,y,z per vertex (= the normal), 3 vertices a triangle
+
+void normalize(float v[3]) {
+    const float l = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int i = 0; i < 3; ++i) v[i] /= l;
+}
+void subdivide(const float* a, const float* b, const float* c, int level) {
+    if (level == 0) {
+        for (const float* p : {a, b, c}) g_sphere.insert(g_sphere.end(), p, p + 3);
+        return;
+    }
+    float ab[3], bc[3], ca[3];
+    for (int i = 0; i < 3; ++i) {
+        ab[i] = a[i] + b[i];
+        bc[i] = b[i] + c[i];
+        ca[i] = c[i] + a[i];
+    }
+    normalize(ab), normalize(bc), normalize(ca);
+    subdivide(a, ab, ca, level - 1);
+    subdivide(b, bc, ab, level - 1);
+    subdivide(c, ca, bc, level - 1);
+    subdivide(ab, bc, ca, level - 1);
+}
+void build_sphere(int level) {
+    g_sphere.clear();
+    const float s = 1.0f / std::sqrt(3.0f);
+    const float v[4][3] = {{s, s, s}, {-s, -s, s}, {-s, s, -s}, {s, -s, -s}};
+    subdivide(v[0], v[1], v[2], level);
+    subdivide(v[0], v[3], v[1], level);
+    subdivide(v[0], v[2], v[3], level);
+    subdivide(v[1], v[3], v[2], level);
+}
+
+void sphere_common_setup(SceneContext& c) {
+    clear_state(c);
+    perspective(c, 10.0f);
+    const GLDispatch& gl = c.gl;
+    gl.glShadeModel(GL_SMOOTH);
+    gl.glEnable(GL_DEPTH_TEST);
+    gl.glDepthFunc(GL_LESS);
+    gl.glEnable(GL_LIGHTING);
+    static const float amb[4] = {0.25f, 0.12f, 0.08f, 1}, dif[4] = {0.8f, 0.4f, 0.25f, 1},
+                       spec[4] = {0.9f, 0.9f, 0.9f, 1};
+    gl.glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, amb);
+    gl.glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, dif);
+    gl.glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, spec);
+    gl.glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 40.0f);
+    build_sphere(6);
+}
+// The sphere's modelview, after the lights were placed in eye space.
+void sphere_transform(SceneContext& c) {
+    const GLDispatch& gl = c.gl;
+    gl.glLoadIdentity();
+    gl.glTranslatef(0, 0, -3.2f);
+    gl.glRotatef(20, 1, 0, 0);
+    gl.glRotatef(30, 0, 1, 0);
+}
+
+void lit_sphere_setup(SceneContext& c) {
+    sphere_common_setup(c);
+    const GLDispatch& gl = c.gl;
+    static const float pos[4] = {1, 1, 1, 0}, white[4] = {1, 1, 1, 1}, dim[4] = {0.1f, 0.1f, 0.1f, 1};
+    gl.glEnable(GL_LIGHT0);
+    gl.glLightfv(GL_LIGHT0, GL_POSITION, pos);
+    gl.glLightfv(GL_LIGHT0, GL_AMBIENT, dim);
+    gl.glLightfv(GL_LIGHT0, GL_DIFFUSE, white);
+    gl.glLightfv(GL_LIGHT0, GL_SPECULAR, white);
+    sphere_transform(c);
+}
+
+// Two directional lights, four attenuated point lights and two attenuated spot
+// lights, all with specular, local viewer.
+void lit_sphere_8_setup(SceneContext& c) {
+    sphere_common_setup(c);
+    const GLDispatch& gl = c.gl;
+    gl.glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_TRUE);
+    struct L {
+        float pos[4], colour[4];
+        float spot_dir[3], cutoff, exponent;
+    };
+    const L lights[8] = {
+        {{1, 1, 1, 0}, {0.5f, 0.5f, 0.5f, 1}, {0, 0, -1}, 180, 0},
+        {{-1, 0.3f, 0.4f, 0}, {0.2f, 0.25f, 0.5f, 1}, {0, 0, -1}, 180, 0},
+        {{2, 1.5f, -2, 1}, {0.9f, 0.3f, 0.3f, 1}, {0, 0, -1}, 180, 0},
+        {{-2, 1.5f, -2, 1}, {0.3f, 0.9f, 0.3f, 1}, {0, 0, -1}, 180, 0},
+        {{2, -1.5f, -2, 1}, {0.3f, 0.3f, 0.9f, 1}, {0, 0, -1}, 180, 0},
+        {{-2, -1.5f, -2, 1}, {0.8f, 0.8f, 0.3f, 1}, {0, 0, -1}, 180, 0},
+        {{0.8f, 0, 0, 1}, {1, 1, 1, 1}, {-0.2f, 0, -1}, 25, 8},
+        {{-0.5f, 0.6f, 0, 1}, {0.9f, 0.6f, 1, 1}, {0.1f, -0.15f, -1}, 35, 4},
+    };
+    static const float dark[4] = {0.02f, 0.02f, 0.02f, 1};
+    for (int i = 0; i < 8; ++i) {
+        const GLenum l = GLenum(GL_LIGHT0 + i);
+        gl.glEnable(l);
+        gl.glLightfv(l, GL_POSITION, lights[i].pos);
+        gl.glLightfv(l, GL_AMBIENT, dark);
+        gl.glLightfv(l, GL_DIFFUSE, lights[i].colour);
+        gl.glLightfv(l, GL_SPECULAR, lights[i].colour);
+        if (lights[i].pos[3] != 0) {
+            gl.glLightf(l, GL_CONSTANT_ATTENUATION, 1.0f);
+            gl.glLightf(l, GL_LINEAR_ATTENUATION, 0.1f);
+            gl.glLightf(l, GL_QUADRATIC_ATTENUATION, 0.05f);
+        }
+        if (lights[i].cutoff != 180) {
+            gl.glLightfv(l, GL_SPOT_DIRECTION, lights[i].spot_dir);
+            gl.glLightf(l, GL_SPOT_CUTOFF, lights[i].cutoff);
+            gl.glLightf(l, GL_SPOT_EXPONENT, lights[i].exponent);
+        }
+    }
+    sphere_transform(c);
+}
+
+void sphere_frame(SceneContext& c) {
+    const GLDispatch& gl = c.gl;
+    gl.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const float* p = g_sphere.data();
+    const size_t n = g_sphere.size() / 3;
+    gl.glBegin(GL_TRIANGLES);
+    for (size_t i = 0; i < n; ++i, p += 3) {
+        gl.glNormal3fv(p);
+        gl.glVertex3fv(p);
+    }
+    gl.glEnd();
+}
+
+#define BASE "glViewport", "glClearColor", "glClearDepth", "glClear", "glMatrixMode", "glLoadIdentity"
+#define FILL BASE, "glShadeModel", "glEnable", "glDepthFunc", "glBegin", "glEnd", "glColor4f", "glVertex3f"
+#define SPHERE BASE, "glFrustum", "glShadeModel", "glEnable", "glDepthFunc", "glMaterialfv", "glMaterialf", \
+               "glLightfv", "glTranslatef", "glRotatef", "glBegin", "glEnd", "glNormal3fv", "glVertex3fv"
+
+}  // namespace
+
+const std::vector<Scene>& scenes() {
+    static const std::vector<Scene> all = {
+        {"fill", "10 full-screen smooth quads, depth test GL_LESS, back to front",
+         {FILL}, false, fill_setup, fill_frame},
+        {"fill_blend", "fill with GL_BLEND SRC_ALPHA/ONE_MINUS_SRC_ALPHA, alpha 0.35..0.65",
+         {FILL, "glBlendFunc"}, false, fill_blend_setup, fill_blend_frame},
+        {"fill_fog", "fill in perspective (receding planes) with GL_FOG GL_LINEAR",
+         {FILL, "glFrustum", "glFogi", "glFogf", "glFogfv"}, false, fill_fog_setup, fill_fog_frame},
+        {"fill_persp", "fill_fog without the fog: the receding planes in perspective",
+         {FILL, "glFrustum"}, false, fill_persp_setup, fill_fog_frame},
+        {"fill_alpha_stencil", "fill with alpha test GREATER 0.3 and stencil GEQUAL 5 / INCR on pass",
+         {FILL, "glClearStencil", "glAlphaFunc", "glStencilFunc", "glStencilOp"}, true,
+         fill_alpha_stencil_setup, fill_alpha_stencil_frame},
+        {"tiny_tris", "98k triangles of 8 pixels from vertex arrays (glDrawArrays), smooth, no depth",
+         {BASE, "glOrtho", "glShadeModel", "glVertexPointer", "glColorPointer", "glEnableClientState",
+          "glDrawArrays"},
+         false, tiny_setup, tiny_frame},
+        {"lit_sphere", "16k-triangle sphere, immediate mode, 1 directional light with specular",
+         {SPHERE}, false, lit_sphere_setup, sphere_frame},
+        {"lit_sphere_8", "the same sphere under 8 lights (2 directional, 4 point, 2 spot), local viewer",
+         {SPHERE, "glLightModeli", "glLightf"}, false, lit_sphere_8_setup, sphere_frame},
+        {"clear", "glClear of colour and depth only", {BASE}, false, clear_setup, clear_frame},
+    };
+    return all;
+}
+
+const Scene* find_scene(const std::string& name) {
+    for (const Scene& s : scenes())
+        if (name == s.name) return &s;
+    return nullptr;
+}
+
+}  // namespace glshim::bench

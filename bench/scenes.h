@@ -1,0 +1,33 @@
+// The benchmark scenes: fixed GL 1.x workloads drawn through a GLDispatch
+// table, so the same code drives any library that exports the OSMesa API.
+// Every scene is static (a frame does not depend on its index), so the last
+// frame of any run is the image of the scene, whatever the frame count.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "api/gl_dispatch.h"
+
+namespace glshim::bench {
+
+struct SceneContext {
+    const GLDispatch& gl;
+    int width, height;
+    void* data = nullptr;  // scene-owned geometry, made by setup()
+};
+
+struct Scene {
+    const char* name;
+    const char* description;
+    // Every GL entry point the scene calls. A library lacking one of them
+    // gets the scene reported as "n/a (missing ...)" instead of a crash.
+    std::vector<const char*> uses;
+    bool needs_stencil;
+    void (*setup)(SceneContext&);  // state and geometry, once, not timed
+    void (*frame)(SceneContext&);  // one frame (without the glFinish)
+};
+
+const std::vector<Scene>& scenes();
+const Scene* find_scene(const std::string& name);
+
+}  // namespace glshim::bench

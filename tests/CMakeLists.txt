@@ -23,7 +23,8 @@ if(TARGET GL)
     unit/test_errors.cpp
     unit/test_state.cpp
     unit/test_threads.cpp
-    unit/test_fragment_api.cpp)
+    unit/test_fragment_api.cpp
+    unit/test_vertex_features.cpp)
   target_link_libraries(glshim_unit_foundation PRIVATE GL GTest::gtest GTest::gtest_main Threads::Threads
     ${CMAKE_DL_LIBS})
   target_compile_definitions(glshim_unit_foundation PRIVATE
@@ -44,7 +45,8 @@ if(TARGET GL)
     "errors:Errors.*"
     "state_queries:State.*:StateQueries.*:ReadPixels.*"
     "threads:Threads.*"
-    "fragment_api:FragmentApi.*:FragmentApiOSMesa.*")
+    "fragment_api:FragmentApi.*:FragmentApiOSMesa.*"
+    "vertex_features:VertexFeatures.*:VertexFeatureArrays.*")
   foreach(_area IN LISTS _glshim_unit_areas)
     string(FIND "${_area}" ":" _colon)
     string(SUBSTRING "${_area}" 0 ${_colon} _name)

@@ -16,6 +16,8 @@ struct alignas(64) FragBlock {
     int bx = 0, by = 0;  // lower-left pixel of the block (multiples of 8)
     int ncols = 8;       // columns of the block inside the framebuffer (1..8)
     uint64_t mask = 0;   // live fragments; stages clear the bits of fragments they discard
+    int l0 = 0, l1 = 64; // the lanes of the rows holding live fragments (set by the routine at entry);
+                         // stages compute lanes [l0, l1) only
     // 3.3.2 / 3.4.3 / 3.5.3: fraction of the pixel covered (antialiasing;
     // valid when the routine's key has coverage).
     alignas(32) float coverage[kLanes];

@@ -31,16 +31,12 @@ std::mutex g_mutex;
 
 std::string routine_name(const FragmentRoutine& r) {
     std::string s = describe(r.key);
-    if (r.fused) {
-        s += " [fused]";
-    } else {
-        s += " [";
-        for (int i = 0; i < r.nstages; ++i) {
-            if (i) s += ' ';
-            s += r.stage_names[i];
-        }
-        s += ']';
+    s += r.fused ? " [fused:" : " [";
+    for (int i = 0; i < r.nstages; ++i) {
+        if (i || r.fused) s += ' ';
+        s += r.stage_names[i];
     }
+    s += ']';
     return s;
 }
 
@@ -49,6 +45,14 @@ std::string routine_name(const FragmentRoutine& r) {
 Isa active_isa() {
     static const Isa isa = detect_isa();
     return isa;
+}
+
+bool fused_allowed() {
+    static const bool on = [] {
+        const char* s = std::getenv("GLSHIM_FUSED");
+        return !(s && std::strcmp(s, "0") == 0);
+    }();
+    return on;
 }
 
 const char* isa_name(Isa isa) {
@@ -101,7 +105,11 @@ const FragmentRoutine* routine_by_id(int id) {
 
 void run_stages(const raster::Prim& p, const raster::Target& t, FragBlock& b, raster::FragTally& tally) {
     const FragmentRoutine& r = *p.routine;
+    if (!b.mask) return;
     tally.tested += uint64_t(__builtin_popcountll(b.mask));
+    // Only the rows holding live fragments are computed.
+    b.l0 = (__builtin_ctzll(b.mask) >> 3) << 3;
+    b.l1 = ((63 - __builtin_clzll(b.mask)) | 7) + 1;
     for (int i = 0; i < r.nstages; ++i) {
         r.stages[i](p, t, b);
         if (!b.mask) return;

@@ -47,6 +47,10 @@ const FragmentRoutine* routine_by_id(int id);
 Isa active_isa();
 const char* isa_name(Isa isa);
 
+// GLSHIM_FUSED=0: never choose a fused routine (the composed stages run for
+// every key; used to test that both give the same bytes).
+bool fused_allowed();
+
 // Runs the stages of p.routine over the block (the composed path).
 void run_stages(const raster::Prim& p, const raster::Target& t, FragBlock& b, raster::FragTally& tally);
 

@@ -51,7 +51,7 @@ struct LaneXY {
     alignas(32) float fx[L], fy[L];
     LaneXY(const Prim& p, const FragBlock& b) {
         const float x0 = float(b.bx - p.ox), y0 = float(b.by - p.oy);
-        for (int l = 0; l < L; ++l) {
+        for (int l = b.l0; l < b.l1; ++l) {
             fx[l] = x0 + float(l & 7);
             fy[l] = y0 + float(l >> 3);
         }
@@ -173,7 +173,7 @@ void stage_depth_interp(const Prim& p, const Target&, FragBlock& b) {
     const LaneXY xy(p, b);
     const float a = p.z.a, dx = p.z.dx, dy = p.z.dy;
     const int32_t z0 = p.z0;
-    for (int l = 0; l < L; ++l) {
+    for (int l = b.l0; l < b.l1; ++l) {
         float d = ((a + dy * xy.fy[l]) + dx * xy.fx[l]) + 0.5f;
         d = d > -33554432.0f ? d : -33554432.0f;
         d = d < 33554432.0f ? d : 33554432.0f;
@@ -191,13 +191,13 @@ template <bool Persp>
 void stage_bary(const Prim& p, const Target&, FragBlock& b) {
     const LaneXY xy(p, b);
     if (Persp && !p.affine) {
-        for (int l = 0; l < L; ++l) {
+        for (int l = b.l0; l < b.l1; ++l) {
             const float inv = 1.0f / ((p.s.a + p.s.dy * xy.fy[l]) + p.s.dx * xy.fx[l]);
             b.p1[l] = ((p.q1.a + p.q1.dy * xy.fy[l]) + p.q1.dx * xy.fx[l]) * inv;
             b.p2[l] = ((p.q2.a + p.q2.dy * xy.fy[l]) + p.q2.dx * xy.fx[l]) * inv;
         }
     } else {
-        for (int l = 0; l < L; ++l) {
+        for (int l = b.l0; l < b.l1; ++l) {
             b.p1[l] = (p.q1.a + p.q1.dy * xy.fy[l]) + p.q1.dx * xy.fx[l];
             b.p2[l] = (p.q2.a + p.q2.dy * xy.fy[l]) + p.q2.dx * xy.fx[l];
         }
@@ -207,14 +207,14 @@ void stage_bary(const Prim& p, const Target&, FragBlock& b) {
 inline void interp(const Prim& p, const FragBlock& b, int i, float* out) {
     const int n = p.nvar;
     const float v0 = p.var[i], d1 = p.var[n + i], d2 = p.var[2 * n + i];
-    for (int l = 0; l < L; ++l) out[l] = (v0 + b.p1[l] * d1) + b.p2[l] * d2;
+    for (int l = b.l0; l < b.l1; ++l) out[l] = (v0 + b.p1[l] * d1) + b.p2[l] * d2;
 }
 
 // 2.14.7: the provoking vertex's colour for every fragment.
 void stage_color_flat(const Prim& p, const Target&, FragBlock& b) {
     for (int c = 0; c < 4; ++c) {
         const float v = p.var[c];
-        for (int l = 0; l < L; ++l) b.color[c][l] = v;
+        for (int l = b.l0; l < b.l1; ++l) b.color[c][l] = v;
     }
 }
 
@@ -239,7 +239,7 @@ void stage_color_sum(const Prim& p, const Target&, FragBlock& b) {
     const int s = p.state->layout.secondary;
     for (int c = 0; c < 3; ++c) {
         const float* sec = b.var[s + c];
-        for (int l = 0; l < L; ++l) b.color[c][l] = clamp01(b.color[c][l] + sec[l]);
+        for (int l = b.l0; l < b.l1; ++l) b.color[c][l] = clamp01(b.color[c][l] + sec[l]);
     }
 }
 
@@ -251,16 +251,16 @@ void stage_fog(const Prim& p, const Target&, FragBlock& b) {
     const float* v = b.var[p.state->layout.fog];
     alignas(32) float f[L];
     if constexpr (PerVertex) {
-        for (int l = 0; l < L; ++l) f[l] = clamp01(v[l]);
+        for (int l = b.l0; l < b.l1; ++l) f[l] = clamp01(v[l]);
     } else if constexpr (M == FogMode::Linear) {
         const float e = fp.fog_end, sc = fp.fog_scale;
-        for (int l = 0; l < L; ++l) f[l] = clamp01((e - v[l]) * sc);
+        for (int l = b.l0; l < b.l1; ++l) f[l] = clamp01((e - v[l]) * sc);
     } else if constexpr (M == FogMode::Exp) {
         const float d = fp.fog_density;
-        for (int l = 0; l < L; ++l) f[l] = clamp01(exp_neg(-(d * v[l])));
+        for (int l = b.l0; l < b.l1; ++l) f[l] = clamp01(exp_neg(-(d * v[l])));
     } else {
         const float d = fp.fog_density;
-        for (int l = 0; l < L; ++l) {
+        for (int l = b.l0; l < b.l1; ++l) {
             const float dc = d * v[l];
             f[l] = clamp01(exp_neg(-(dc * dc)));
         }
@@ -268,14 +268,14 @@ void stage_fog(const Prim& p, const Target&, FragBlock& b) {
     // C' = f C + (1 - f) C_f (RGB; alpha unchanged).
     for (int c = 0; c < 3; ++c) {
         const float cf = fp.fog_color[c];
-        for (int l = 0; l < L; ++l) b.color[c][l] = f[l] * b.color[c][l] + (1.0f - f[l]) * cf;
+        for (int l = b.l0; l < b.l1; ++l) b.color[c][l] = f[l] * b.color[c][l] + (1.0f - f[l]) * cf;
     }
 }
 
 // 3.11 (antialiasing application): alpha times coverage.
 void stage_coverage(const Prim& p, const Target&, FragBlock& b) {
     if (!p.coverage) return;
-    for (int l = 0; l < L; ++l) b.color[3][l] = b.color[3][l] * b.coverage[l];
+    for (int l = b.l0; l < b.l1; ++l) b.color[3][l] = b.color[3][l] * b.coverage[l];
 }
 
 // ------------------------------------------------------------------ tests
@@ -284,8 +284,8 @@ void stage_coverage(const Prim& p, const Target&, FragBlock& b) {
 template <CompareFunc F>
 void stage_alpha(const Prim& p, const Target&, FragBlock& b) {
     const float ref = p.params->alpha_ref;
-    alignas(32) uint8_t pass[L];
-    for (int l = 0; l < L; ++l) pass[l] = comparef<F>(clamp01(b.color[3][l]), ref) ? 1 : 0;
+    alignas(32) uint8_t pass[L] = {};
+    for (int l = b.l0; l < b.l1; ++l) pass[l] = comparef<F>(clamp01(b.color[3][l]), ref) ? 1 : 0;
     b.mask &= bits_of(pass);
 }
 
@@ -325,8 +325,8 @@ template <bool Stencil, CompareFunc DF, bool ZW>
 void stage_stencil_depth(const Prim& p, const Target& t, FragBlock& b) {
     const uint64_t in = b.mask;
     load_block(t.depth, t.width, b, b.dst_depth);
-    alignas(32) uint8_t zpass[L];
-    for (int l = 0; l < L; ++l) zpass[l] = compare<DF>(b.z[l], b.dst_depth[l] & kDepthMax) ? 1 : 0;
+    alignas(32) uint8_t zpass[L] = {};
+    for (int l = b.l0; l < b.l1; ++l) zpass[l] = compare<DF>(b.z[l], b.dst_depth[l] & kDepthMax) ? 1 : 0;
     const uint64_t zp = bits_of(zpass);
     if constexpr (!Stencil) {
         const uint64_t out = in & zp;
@@ -334,7 +334,7 @@ void stage_stencil_depth(const Prim& p, const Target& t, FragBlock& b) {
         if constexpr (ZW) {
             if (out) {
                 alignas(32) uint32_t w[L];
-                for (int l = 0; l < L; ++l) w[l] = (b.dst_depth[l] & ~kDepthMax) | b.z[l];
+                for (int l = b.l0; l < b.l1; ++l) w[l] = (b.dst_depth[l] & ~kDepthMax) | b.z[l];
                 store_block(t.depth, t.width, b, w, out);
             }
         }
@@ -372,35 +372,35 @@ void stage_stencil_depth(const Prim& p, const Target& t, FragBlock& b) {
 inline void load_dst_color(const Target& t, FragBlock& b, float dst[4][L]) {
     load_block(t.color, t.width, b, b.dst_color);
     for (int c = 0; c < 4; ++c)
-        for (int l = 0; l < L; ++l) dst[c][l] = float((b.dst_color[l] >> (8 * c)) & 0xFFu) / 255.0f;
+        for (int l = b.l0; l < b.l1; ++l) dst[c][l] = float((b.dst_color[l] >> (8 * c)) & 0xFFu) / 255.0f;
 }
 
 // One blend factor for channel c (0..2 RGB, 3 alpha) of every lane (table 4.1/4.2).
-inline void blend_factor(BlendFactor f, int c, const float src[4][L], const float dst[4][L], const float* cc,
-                         float* out) {
+inline void blend_factor(const FragBlock& b, BlendFactor f, int c, const float src[4][L], const float dst[4][L],
+                         const float* cc, float* out) {
     switch (f) {
-    case BlendFactor::Zero: for (int l = 0; l < L; ++l) out[l] = 0.0f; break;
-    case BlendFactor::One: for (int l = 0; l < L; ++l) out[l] = 1.0f; break;
-    case BlendFactor::SrcColor: for (int l = 0; l < L; ++l) out[l] = src[c][l]; break;
-    case BlendFactor::OneMinusSrcColor: for (int l = 0; l < L; ++l) out[l] = 1.0f - src[c][l]; break;
-    case BlendFactor::DstColor: for (int l = 0; l < L; ++l) out[l] = dst[c][l]; break;
-    case BlendFactor::OneMinusDstColor: for (int l = 0; l < L; ++l) out[l] = 1.0f - dst[c][l]; break;
-    case BlendFactor::SrcAlpha: for (int l = 0; l < L; ++l) out[l] = src[3][l]; break;
-    case BlendFactor::OneMinusSrcAlpha: for (int l = 0; l < L; ++l) out[l] = 1.0f - src[3][l]; break;
-    case BlendFactor::DstAlpha: for (int l = 0; l < L; ++l) out[l] = dst[3][l]; break;
-    case BlendFactor::OneMinusDstAlpha: for (int l = 0; l < L; ++l) out[l] = 1.0f - dst[3][l]; break;
+    case BlendFactor::Zero: for (int l = b.l0; l < b.l1; ++l) out[l] = 0.0f; break;
+    case BlendFactor::One: for (int l = b.l0; l < b.l1; ++l) out[l] = 1.0f; break;
+    case BlendFactor::SrcColor: for (int l = b.l0; l < b.l1; ++l) out[l] = src[c][l]; break;
+    case BlendFactor::OneMinusSrcColor: for (int l = b.l0; l < b.l1; ++l) out[l] = 1.0f - src[c][l]; break;
+    case BlendFactor::DstColor: for (int l = b.l0; l < b.l1; ++l) out[l] = dst[c][l]; break;
+    case BlendFactor::OneMinusDstColor: for (int l = b.l0; l < b.l1; ++l) out[l] = 1.0f - dst[c][l]; break;
+    case BlendFactor::SrcAlpha: for (int l = b.l0; l < b.l1; ++l) out[l] = src[3][l]; break;
+    case BlendFactor::OneMinusSrcAlpha: for (int l = b.l0; l < b.l1; ++l) out[l] = 1.0f - src[3][l]; break;
+    case BlendFactor::DstAlpha: for (int l = b.l0; l < b.l1; ++l) out[l] = dst[3][l]; break;
+    case BlendFactor::OneMinusDstAlpha: for (int l = b.l0; l < b.l1; ++l) out[l] = 1.0f - dst[3][l]; break;
     case BlendFactor::SrcAlphaSaturate:
         // RGB: min(A_s, 1 - A_d); alpha: 1.
         if (c == 3) {
-            for (int l = 0; l < L; ++l) out[l] = 1.0f;
+            for (int l = b.l0; l < b.l1; ++l) out[l] = 1.0f;
         } else {
-            for (int l = 0; l < L; ++l) out[l] = fmin2(src[3][l], 1.0f - dst[3][l]);
+            for (int l = b.l0; l < b.l1; ++l) out[l] = fmin2(src[3][l], 1.0f - dst[3][l]);
         }
         break;
-    case BlendFactor::ConstColor: for (int l = 0; l < L; ++l) out[l] = cc[c]; break;
-    case BlendFactor::OneMinusConstColor: for (int l = 0; l < L; ++l) out[l] = 1.0f - cc[c]; break;
-    case BlendFactor::ConstAlpha: for (int l = 0; l < L; ++l) out[l] = cc[3]; break;
-    case BlendFactor::OneMinusConstAlpha: for (int l = 0; l < L; ++l) out[l] = 1.0f - cc[3]; break;
+    case BlendFactor::ConstColor: for (int l = b.l0; l < b.l1; ++l) out[l] = cc[c]; break;
+    case BlendFactor::OneMinusConstColor: for (int l = b.l0; l < b.l1; ++l) out[l] = 1.0f - cc[c]; break;
+    case BlendFactor::ConstAlpha: for (int l = b.l0; l < b.l1; ++l) out[l] = cc[3]; break;
+    case BlendFactor::OneMinusConstAlpha: for (int l = b.l0; l < b.l1; ++l) out[l] = 1.0f - cc[3]; break;
     }
 }
 
@@ -410,7 +410,7 @@ void stage_blend_generic(const Prim& p, const Target& t, FragBlock& b) {
     alignas(32) float dst[4][L];
     load_dst_color(t, b, dst);
     for (int c = 0; c < 4; ++c)
-        for (int l = 0; l < L; ++l) b.color[c][l] = clamp01(b.color[c][l]);
+        for (int l = b.l0; l < b.l1; ++l) b.color[c][l] = clamp01(b.color[c][l]);
     const float* cc = p.params->blend_color;
     alignas(32) float sf[L], df[L], res[4][L];
     for (int c = 0; c < 4; ++c) {
@@ -419,17 +419,17 @@ void stage_blend_generic(const Prim& p, const Target& t, FragBlock& b) {
         const float* d = dst[c];
         float* o = res[c];
         switch (k.blend_equation) {
-        case BlendEquation::Min: for (int l = 0; l < L; ++l) o[l] = fmin2(s[l], d[l]); break;
-        case BlendEquation::Max: for (int l = 0; l < L; ++l) o[l] = fmax2(s[l], d[l]); break;
+        case BlendEquation::Min: for (int l = b.l0; l < b.l1; ++l) o[l] = fmin2(s[l], d[l]); break;
+        case BlendEquation::Max: for (int l = b.l0; l < b.l1; ++l) o[l] = fmax2(s[l], d[l]); break;
         default:
-            blend_factor(fs, c, b.color, dst, cc, sf);
-            blend_factor(fd, c, b.color, dst, cc, df);
+            blend_factor(b, fs, c, b.color, dst, cc, sf);
+            blend_factor(b, fd, c, b.color, dst, cc, df);
             if (k.blend_equation == BlendEquation::Add) {
-                for (int l = 0; l < L; ++l) o[l] = clamp01(s[l] * sf[l] + d[l] * df[l]);
+                for (int l = b.l0; l < b.l1; ++l) o[l] = clamp01(s[l] * sf[l] + d[l] * df[l]);
             } else if (k.blend_equation == BlendEquation::Subtract) {
-                for (int l = 0; l < L; ++l) o[l] = clamp01(s[l] * sf[l] - d[l] * df[l]);
+                for (int l = b.l0; l < b.l1; ++l) o[l] = clamp01(s[l] * sf[l] - d[l] * df[l]);
             } else {
-                for (int l = 0; l < L; ++l) o[l] = clamp01(d[l] * df[l] - s[l] * sf[l]);
+                for (int l = b.l0; l < b.l1; ++l) o[l] = clamp01(d[l] * df[l] - s[l] * sf[l]);
             }
             break;
         }
@@ -442,16 +442,16 @@ void stage_blend_src_alpha(const Prim&, const Target& t, FragBlock& b) {
     alignas(32) float dst[4][L];
     load_dst_color(t, b, dst);
     alignas(32) float a[L];
-    for (int l = 0; l < L; ++l) a[l] = clamp01(b.color[3][l]);
+    for (int l = b.l0; l < b.l1; ++l) a[l] = clamp01(b.color[3][l]);
     for (int c = 0; c < 4; ++c)
-        for (int l = 0; l < L; ++l)
+        for (int l = b.l0; l < b.l1; ++l)
             b.color[c][l] = clamp01(clamp01(b.color[c][l]) * a[l] + dst[c][l] * (1.0f - a[l]));
 }
 
 // ------------------------------------------------------------------ writes
 
 inline void pack_colors(const FragBlock& b, uint32_t* w) {
-    for (int l = 0; l < L; ++l)
+    for (int l = b.l0; l < b.l1; ++l)
         w[l] = to_unorm8(b.color[0][l]) | (to_unorm8(b.color[1][l]) << 8) | (to_unorm8(b.color[2][l]) << 16) |
                (to_unorm8(b.color[3][l]) << 24);
 }
@@ -491,17 +491,190 @@ void stage_write(const Prim& p, const Target& t, FragBlock& b) {
         // (blending loaded dst_color already when it ran; loading again is harmless)
         if constexpr (Logic) {
             const uint8_t op = p.routine->key.logic_op;
-            for (int l = 0; l < L; ++l) w[l] = logic(op, w[l], b.dst_color[l]);
+            for (int l = b.l0; l < b.l1; ++l) w[l] = logic(op, w[l], b.dst_color[l]);
         }
         if constexpr (M == MaskClass::Partial) {
             const uint32_t wb = p.params->color_write_bits;
-            for (int l = 0; l < L; ++l) w[l] = (b.dst_color[l] & ~wb) | (w[l] & wb);
+            for (int l = b.l0; l < b.l1; ++l) w[l] = (b.dst_color[l] & ~wb) | (w[l] & wb);
         }
     }
     store_block(t.color, t.width, b, w, b.mask);
 }
 
 // Depth/stencil tests without colour writes keep the mask as it is: nothing to do.
+
+
+// ------------------------------------------------------------------ fused routines
+// The commonest exact keys as one function each (chosen before the composed
+// path, as classic software rasterizers choose a triangle function): depth
+// test LESS/LEQUAL or none, flat or smooth colour, optionally the standard
+// blend and per-fragment linear fog, colour written unmasked. Row by row,
+// only rows with live fragments, every formula exactly the composed stages'
+// (the same bytes as the composed routine of the same key).
+// Eight lanes as GCC vector types: the SSE2 build lowers them to two 128-bit
+// halves, the AVX2 build to one 256-bit register; each lane is the IEEE
+// operation the scalar stages perform.
+typedef float v8f __attribute__((vector_size(32)));
+typedef int32_t v8i __attribute__((vector_size(32)));
+typedef uint32_t v8u __attribute__((vector_size(32)));
+
+inline v8f splat(float x) { return v8f{x, x, x, x, x, x, x, x}; }
+inline v8f clamp01v(v8f v) {
+    v = v > 0.0f ? v : splat(0.0f);  // NaN -> 0
+    return v < 1.0f ? v : splat(1.0f);
+}
+inline v8u to_unorm8v(v8f c) {
+    v8f v = clamp01v(c) * 255.0f;
+    v = (v + 8388608.0f) - 8388608.0f;
+    return (v8u)__builtin_convertvector(v, v8i);
+}
+inline uint32_t bits8(v8i m) {
+    uint32_t r = 0;
+    for (int k = 0; k < 8; ++k) r |= uint32_t(m[k] & 1) << k;
+    return r;
+}
+
+template <int Depth /*0 off, 1 less, 2 lequal*/, bool ZW, bool Smooth, bool Blend, bool Fog>
+void fused_fill(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& tally) {
+    const uint64_t mask = b.mask;
+    tally.tested += popcount64(mask);
+    uint64_t passed = 0;
+    const v8f fx = splat(float(b.bx - p.ox)) + v8f{0, 1, 2, 3, 4, 5, 6, 7};
+    const int n = p.nvar;
+    const bool persp = !p.affine;
+    const int fog_at = Fog ? p.state->layout.fog : 0;
+    const float za = p.z.a, zdx = p.z.dx, zdy = p.z.dy;
+    const int32_t z0 = p.z0;
+    const float sa = p.s.a, sdx = p.s.dx, sdy = p.s.dy;
+    const float q1a = p.q1.a, q1dx = p.q1.dx, q1dy = p.q1.dy, q2a = p.q2.a, q2dx = p.q2.dx, q2dy = p.q2.dy;
+    float cv0[4], cd1[4], cd2[4];
+    for (int c = 0; c < 4; ++c) {
+        cv0[c] = p.var[c];
+        cd1[c] = p.var[n + c];
+        cd2[c] = p.var[2 * n + c];
+    }
+    const float fv0 = p.var[fog_at], fd1 = p.var[n + fog_at], fd2 = p.var[2 * n + fog_at];
+    const float fog_e = p.params->fog_end, fog_sc = p.params->fog_scale;
+    const float fog_c[3] = {p.params->fog_color[0], p.params->fog_color[1], p.params->fog_color[2]};
+    uint32_t* const color_base = t.color;
+    uint32_t* const depth_base = t.depth;
+    const size_t width = size_t(t.width);
+    const int ncols = b.ncols, bx = b.bx, by = b.by, oy = p.oy;
+    const bool full = ncols == 8;
+    for (int r = 0; r < 8; ++r) {
+        uint32_t rm = uint32_t((mask >> (8 * r)) & 0xFFu);
+        if (!rm) continue;
+        const float fy = float(by - oy + r);
+        const size_t off = size_t(by + r) * width + size_t(bx);
+        if constexpr (Depth != 0) {
+            uint32_t* zrow = depth_base + off;
+            v8u zold = {};
+            if (full) std::memcpy(&zold, zrow, sizeof(zold));
+            else for (int k = 0; k < ncols; ++k) zold[k] = zrow[k];
+            // The composed stage_depth_interp, lane for lane.
+            v8f d = (splat(za + zdy * fy) + splat(zdx) * fx) + 0.5f;
+            d = d > -33554432.0f ? d : splat(-33554432.0f);
+            d = d < 33554432.0f ? d : splat(33554432.0f);
+            v8i ti = __builtin_convertvector(d, v8i);
+            ti += (v8i)(__builtin_convertvector(ti, v8f) > d);  // -1 where the truncation rounded up
+            v8i z = ti + z0;
+            z = z > 0 ? z : v8i{} ;
+            z = z < int32_t(kDepthMax) ? z : v8i{} + int32_t(kDepthMax);
+            const v8u zin = (v8u)z;
+            const v8u st = zold & kDepthMax;
+            const v8i pass = Depth == 1 ? (v8i)(zin < st) : (v8i)(zin <= st);
+            rm &= bits8(pass);
+            if (!rm) continue;
+            if constexpr (ZW) {
+                const v8u zw = (zold & ~kDepthMax) | zin;
+                if (rm == 0xFFu && full) {
+                    std::memcpy(zrow, &zw, sizeof(zw));
+                } else {
+                    for (uint32_t m = rm; m; m &= m - 1) {
+                        const int k = __builtin_ctz(m);
+                        zrow[k] = zw[k];
+                    }
+                }
+            }
+        }
+        v8f col[4];
+        v8f p1 = {}, p2 = {};
+        if constexpr (Smooth || Fog) {
+            const float sr = sa + sdy * fy, q1r = q1a + q1dy * fy, q2r = q2a + q2dy * fy;
+            if (persp) {
+                const v8f inv = splat(1.0f) / (splat(sr) + splat(sdx) * fx);
+                p1 = (splat(q1r) + splat(q1dx) * fx) * inv;
+                p2 = (splat(q2r) + splat(q2dx) * fx) * inv;
+            } else {
+                p1 = splat(q1r) + splat(q1dx) * fx;
+                p2 = splat(q2r) + splat(q2dx) * fx;
+            }
+        }
+        for (int c = 0; c < 4; ++c) {
+            if constexpr (Smooth) col[c] = (splat(cv0[c]) + p1 * cd1[c]) + p2 * cd2[c];
+            else col[c] = splat(cv0[c]);
+        }
+        if constexpr (Fog) {
+            const v8f f = clamp01v((splat(fog_e) - ((splat(fv0) + p1 * fd1) + p2 * fd2)) * fog_sc);
+            for (int c = 0; c < 3; ++c) col[c] = f * col[c] + (splat(1.0f) - f) * fog_c[c];
+        }
+        uint32_t* crow = color_base + off;
+        if constexpr (Blend) {
+            v8u dw = {};
+            if (full) std::memcpy(&dw, crow, sizeof(dw));
+            else for (int k = 0; k < ncols; ++k) dw[k] = crow[k];
+            const v8f a = clamp01v(col[3]);
+            for (int c = 0; c < 4; ++c) {
+                const v8f d = __builtin_convertvector((v8i)((dw >> (8 * c)) & 0xFFu), v8f) / 255.0f;
+                col[c] = clamp01v(clamp01v(col[c]) * a + d * (splat(1.0f) - a));
+            }
+        }
+        const v8u w = to_unorm8v(col[0]) | (to_unorm8v(col[1]) << 8) | (to_unorm8v(col[2]) << 16) |
+                      (to_unorm8v(col[3]) << 24);
+        if (rm == 0xFFu && full) {
+            std::memcpy(crow, &w, sizeof(w));
+        } else {
+            for (uint32_t m = rm; m; m &= m - 1) {
+                const int k = __builtin_ctz(m);
+                crow[k] = w[k];
+            }
+        }
+        passed |= uint64_t(rm) << (8 * r);
+    }
+    b.mask = passed;
+    tally.passed += popcount64(passed);
+}
+
+template <int D, bool ZW, bool Sm, bool Bl>
+BlockFn fused_fog(bool fog) { return fog ? &fused_fill<D, ZW, Sm, Bl, true> : &fused_fill<D, ZW, Sm, Bl, false>; }
+template <int D, bool ZW, bool Sm>
+BlockFn fused_blend(bool bl, bool fog) { return bl ? fused_fog<D, ZW, Sm, true>(fog) : fused_fog<D, ZW, Sm, false>(fog); }
+template <int D, bool ZW>
+BlockFn fused_shade(bool sm, bool bl, bool fog) { return sm ? fused_blend<D, ZW, true>(bl, fog) : fused_blend<D, ZW, false>(bl, fog); }
+
+// The fused function of an exact key, or null. The scalar build has none: it
+// is the reference the fused routines of the other builds are compared with.
+BlockFn fused_for(const FragmentKey& k) {
+#ifdef GLSHIM_ISA_SCALAR
+    (void)k;
+    return nullptr;
+#endif
+    if (k.polygon_stipple || k.coverage || k.alpha_func != CompareFunc::Always || k.stencil || k.color_sum ||
+        k.logic || k.color != MaskClass::All || k.shade == ShadeKind::Phong)
+        return nullptr;
+    if (k.fog != FogMode::Off && (k.fog != FogMode::Linear || k.fog_per_vertex)) return nullptr;
+    const bool std_blend = k.blend_equation == BlendEquation::Add && k.src_rgb == BlendFactor::SrcAlpha &&
+                           k.src_alpha == BlendFactor::SrcAlpha && k.dst_rgb == BlendFactor::OneMinusSrcAlpha &&
+                           k.dst_alpha == BlendFactor::OneMinusSrcAlpha;
+    if (k.blend && !std_blend) return nullptr;
+    const bool sm = k.shade == ShadeKind::Smooth, fog = k.fog == FogMode::Linear;
+    if (!k.depth) return fused_shade<0, false>(sm, k.blend, fog);
+    if (k.depth_func == CompareFunc::Less)
+        return k.depth_write ? fused_shade<1, true>(sm, k.blend, fog) : fused_shade<1, false>(sm, k.blend, fog);
+    if (k.depth_func == CompareFunc::Lequal)
+        return k.depth_write ? fused_shade<2, true>(sm, k.blend, fog) : fused_shade<2, false>(sm, k.blend, fog);
+    return nullptr;
+}
 
 // ------------------------------------------------------------------ composition
 
@@ -615,6 +788,12 @@ void build(FragmentRoutine& r) {
     b.add(write_fn(k.color, k.logic), k.logic ? "logic+write" : "write");
     r.entry = &run_stages;
     r.fused = false;
+    if (fused_allowed()) {
+        if (BlockFn f = fused_for(k)) {
+            r.entry = f;
+            r.fused = true;
+        }
+    }
 }
 
 }  // namespace glshim::fragment::GLSHIM_ISA_NS

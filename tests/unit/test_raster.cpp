@@ -792,7 +792,7 @@ TEST(RasterStats, CountsAndPaths) {
     const auto paths = r.path_counts();
     ASSERT_EQ(paths.size(), 3u);
     // The key in words, then the stages of its routine.
-    EXPECT_EQ(paths[0].first, "triangle smooth, depth<=, write [z depth bary smooth write]");
+    EXPECT_EQ(paths[0].first, "triangle smooth, depth<=, write [fused: z depth bary smooth write]");
     EXPECT_EQ(paths[0].second, 256u);
     r.reset_stats();
     EXPECT_EQ(r.stats().fragments_tested, 0u);

@@ -32,6 +32,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "common/demo_app.h"
+#include "common/models.h"
 #include "common/overlay.h"
 
 namespace {
@@ -39,125 +40,7 @@ namespace {
 using namespace glshim_demo;
 
 // ------------------------------------------------------------------ the models
-struct Face {
-    std::vector<glm::vec3> v;  // counter-clockwise seen from outside
-    glm::vec3 normal;
-    glm::vec3 color;
-};
-
-struct Model {
-    std::string name;
-    std::vector<Face> faces;
-    glm::vec3 lo{1e9f}, hi{-1e9f};  // bounding box
-
-    // A convex polygon; turned so that its normal points away from `inside`.
-    void face(std::vector<glm::vec3> v, glm::vec3 color, glm::vec3 inside) {
-        glm::vec3 n(0);
-        for (size_t i = 0; i < v.size(); ++i) {  // Newell's method
-            const glm::vec3 &a = v[i], &b = v[(i + 1) % v.size()];
-            n += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
-        }
-        glm::vec3 c(0);
-        for (const auto& p : v) c += p;
-        c /= float(v.size());
-        if (glm::dot(n, c - inside) < 0) {
-            std::reverse(v.begin(), v.end());
-            n = -n;
-        }
-        for (const auto& p : v) {
-            lo = glm::min(lo, p);
-            hi = glm::max(hi, p);
-        }
-        faces.push_back(Face{std::move(v), glm::normalize(n), color});
-    }
-
-    void box(glm::vec3 a, glm::vec3 b, glm::vec3 color) {
-        const glm::vec3 c = (a + b) * 0.5f;
-        auto P = [&](int i) { return glm::vec3(i & 1 ? b.x : a.x, i & 2 ? b.y : a.y, i & 4 ? b.z : a.z); };
-        const int q[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
-        for (const auto& f : q) face({P(f[0]), P(f[1]), P(f[2]), P(f[3])}, color, c);
-    }
-
-    // The polygon `xy` (convex, in the x-y plane) extruded from z0 to z1;
-    // `side_color(i)` colours the side on edge i -> i+1.
-    template <class SideColor>
-    void prism_z(const std::vector<glm::vec2>& xy, float z0, float z1, glm::vec3 end_color, SideColor side_color) {
-        glm::vec3 c(0);
-        for (const auto& p : xy) c += glm::vec3(p, (z0 + z1) / 2);
-        c /= float(xy.size());
-        std::vector<glm::vec3> front, back;
-        for (const auto& p : xy) {
-            front.push_back(glm::vec3(p, z1));
-            back.push_back(glm::vec3(p, z0));
-        }
-        face(front, end_color, c);
-        face(back, end_color, c);
-        for (size_t i = 0; i < xy.size(); ++i) {
-            const size_t j = (i + 1) % xy.size();
-            face({front[i], back[i], back[j], front[j]}, side_color(i), c);
-        }
-    }
-
-    void column(glm::vec3 base, float r, float h, int sides, glm::vec3 color) {
-        const float pi = 3.14159265358979f;
-        std::vector<glm::vec3> bottom, top;
-        for (int i = 0; i < sides; ++i) {
-            const float a = 2 * pi * (float(i) + 0.5f) / float(sides);
-            bottom.push_back(base + glm::vec3(r * std::cos(a), 0, r * std::sin(a)));
-            top.push_back(base + glm::vec3(r * std::cos(a), h, r * std::sin(a)));
-        }
-        const glm::vec3 c = base + glm::vec3(0, h / 2, 0);
-        face(bottom, color, c);
-        face(top, color, c);
-        for (int i = 0; i < sides; ++i) {
-            const int j = (i + 1) % sides;
-            face({bottom[size_t(i)], bottom[size_t(j)], top[size_t(j)], top[size_t(i)]}, color, c);
-        }
-    }
-};
-
-Model make_house() {
-    Model m;
-    m.name = "house";
-    const glm::vec3 wall(0.93f, 0.82f, 0.58f), roof(0.72f, 0.24f, 0.18f), door(0.45f, 0.27f, 0.14f),
-        glass(0.45f, 0.66f, 0.86f), brick(0.62f, 0.3f, 0.24f);
-    // The body: the gable pentagon extruded front (+z) to back; the two sloping
-    // sides are the roof.
-    m.prism_z({{-2.0f, 0.0f}, {2.0f, 0.0f}, {2.0f, 2.5f}, {0.0f, 3.7f}, {-2.0f, 2.5f}}, -1.6f, 1.6f, wall,
-              [&](size_t i) { return i == 2 || i == 3 ? roof : wall; });
-    m.box({-0.4f, 0.0f, 1.6f}, {0.4f, 1.55f, 1.68f}, door);
-    for (float x : {-1.3f, 1.3f}) m.box({x - 0.35f, 1.0f, 1.6f}, {x + 0.35f, 1.8f, 1.66f}, glass);
-    for (float x : {-2.06f, 2.0f}) m.box({x, 1.0f, -0.55f}, {x + 0.06f, 1.8f, 0.55f}, glass);
-    m.box({0.8f, 2.9f, -0.8f}, {1.3f, 4.1f, -0.3f}, brick);
-    return m;
-}
-
-Model make_temple() {
-    Model m;
-    m.name = "temple";
-    const glm::vec3 marble(0.94f, 0.92f, 0.86f), step(0.78f, 0.76f, 0.72f), roof(0.76f, 0.42f, 0.3f),
-        cella(0.86f, 0.8f, 0.68f);
-    // Stylobate: three steps.
-    for (int s = 0; s < 3; ++s) {
-        const float hx = 3.6f - 0.2f * float(s), hz = 5.1f - 0.2f * float(s), y = 0.25f * float(s);
-        m.box({-hx, y, -hz}, {hx, y + 0.25f, hz}, step);
-    }
-    // The peristyle: 6 columns on the ends, 9 along each side (corners shared).
-    auto col = [&](float x, float z) {
-        m.column({x, 0.75f, z}, 0.27f, 2.85f, 12, marble);
-        m.box({x - 0.38f, 3.6f, z - 0.38f}, {x + 0.38f, 3.75f, z + 0.38f}, marble);  // abacus
-    };
-    for (int i = 0; i < 6; ++i)
-        for (float z : {-4.4f, 4.4f}) col(-2.75f + 1.1f * float(i), z);
-    for (int j = 1; j < 8; ++j)
-        for (float x : {-2.75f, 2.75f}) col(x, -4.4f + 1.1f * float(j));
-    m.box({-1.8f, 0.75f, -3.3f}, {1.8f, 3.75f, 3.3f}, cella);
-    // Entablature and the pediment roof (gable to the front).
-    m.box({-3.15f, 3.75f, -4.85f}, {3.15f, 4.4f, 4.85f}, marble);
-    m.prism_z({{-3.3f, 4.4f}, {3.3f, 4.4f}, {0.0f, 5.5f}}, -5.0f, 5.0f, marble,
-              [&](size_t i) { return i == 0 ? marble : roof; });
-    return m;
-}
+// (common/models.h: the house and the temple)
 
 // The model in immediate mode: faces shaded by a fixed direction in object
 // space (so a face keeps its tone in every view), then the edges in dark lines.

@@ -44,6 +44,9 @@ public:
         w = 800;
         h = 600;
     }
+    // Stencil bits the demo needs (the OSMesa context of --png and the GLFW
+    // window ask for them); 0: none requested.
+    virtual int stencil_bits() const { return 0; }
     // Lines for --help describing the demo's own options and keys.
     virtual std::string options_help() const { return ""; }
     virtual std::string keys_help() const { return ""; }

@@ -24,7 +24,8 @@ if(TARGET GL)
     unit/test_state.cpp
     unit/test_threads.cpp
     unit/test_fragment_api.cpp
-    unit/test_vertex_features.cpp)
+    unit/test_vertex_features.cpp
+    unit/test_invariance.cpp)
   target_link_libraries(glshim_unit_foundation PRIVATE GL GTest::gtest GTest::gtest_main Threads::Threads
     ${CMAKE_DL_LIBS})
   target_compile_definitions(glshim_unit_foundation PRIVATE
@@ -46,7 +47,8 @@ if(TARGET GL)
     "state_queries:State.*:StateQueries.*:ReadPixels.*"
     "threads:Threads.*"
     "fragment_api:FragmentApi.*:FragmentApiOSMesa.*"
-    "vertex_features:VertexFeatures.*:VertexFeatureArrays.*")
+    "vertex_features:VertexFeatures.*:VertexFeatureArrays.*"
+    "invariance:Invariance.*")
   foreach(_area IN LISTS _glshim_unit_areas)
     string(FIND "${_area}" ":" _colon)
     string(SUBSTRING "${_area}" 0 ${_colon} _name)
@@ -265,4 +267,5 @@ if(TARGET GL)
   set_tests_properties(hardcases PROPERTIES LABELS hardcases TIMEOUT 300)
 endif()
 # ---------------------------------------------------------------------------
+add_subdirectory(simd)   # GLSHIM_SIMD x GLSHIM_THREADS identical bytes, GLSHIM_STATS routine names (tests/simd/)
 add_subdirectory(trace)  # GLSHIM_TRACE: the trace writer and the demo modes as conformance cases (tests/trace/)

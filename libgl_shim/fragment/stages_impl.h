@@ -528,10 +528,17 @@ inline v8u to_unorm8v(v8f c) {
     v = (v + 8388608.0f) - 8388608.0f;
     return (v8u)__builtin_convertvector(v, v8i);
 }
+// Bit k set when lane k of a comparison result is true (all ones).
 inline uint32_t bits8(v8i m) {
-    uint32_t r = 0;
-    for (int k = 0; k < 8; ++k) r |= uint32_t(m[k] & 1) << k;
-    return r;
+#if defined(__AVX2__)
+    typedef float v8sf __attribute__((vector_size(32)));
+    return uint32_t(__builtin_ia32_movmskps256((v8sf)m));
+#else
+    typedef int32_t v4i __attribute__((vector_size(16)));
+    typedef float v4sf __attribute__((vector_size(16)));
+    const v4i lo = __builtin_shufflevector(m, m, 0, 1, 2, 3), hi = __builtin_shufflevector(m, m, 4, 5, 6, 7);
+    return uint32_t(__builtin_ia32_movmskps((v4sf)lo)) | (uint32_t(__builtin_ia32_movmskps((v4sf)hi)) << 4);
+#endif
 }
 
 template <int Depth /*0 off, 1 less, 2 lequal*/, bool ZW, bool Smooth, bool Blend, bool Fog>
@@ -581,8 +588,9 @@ void fused_fill(const Prim& p, const Target& t, FragBlock& b, raster::FragTally&
             z = z > 0 ? z : v8i{} ;
             z = z < int32_t(kDepthMax) ? z : v8i{} + int32_t(kDepthMax);
             const v8u zin = (v8u)z;
-            const v8u st = zold & kDepthMax;
-            const v8i pass = Depth == 1 ? (v8i)(zin < st) : (v8i)(zin <= st);
+            // Both in [0, 2^24): the signed comparison is the unsigned one.
+            const v8i st = (v8i)(zold & kDepthMax);
+            const v8i pass = Depth == 1 ? (v8i)(z < st) : (v8i)(z <= st);
             rm &= bits8(pass);
             if (!rm) continue;
             if constexpr (ZW) {

@@ -14,9 +14,9 @@ file(GLOB_RECURSE GLSHIM_SOURCES CONFIGURE_DEPENDS
 # The fragment stages, one source compiled per instruction set (fragment/routine.h):
 # the scalar reference without vectorisation, the SSE2 baseline, and AVX2.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fragment/stages_scalar.cpp PROPERTIES
-  COMPILE_OPTIONS "-O3;-fno-tree-vectorize;-fno-tree-slp-vectorize")
+  COMPILE_OPTIONS "-O3;-fno-tree-vectorize;-fno-tree-slp-vectorize;-Wno-psabi")
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fragment/stages_sse2.cpp PROPERTIES
-  COMPILE_OPTIONS "-O3")
+  COMPILE_OPTIONS "-O3;-Wno-psabi")
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/fragment/stages_avx2.cpp PROPERTIES
   COMPILE_OPTIONS "-O3;-mavx2")
 

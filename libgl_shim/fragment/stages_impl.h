@@ -46,6 +46,59 @@ inline uint32_t to_unorm8(float c) {
 
 inline uint64_t popcount64(uint64_t m) { return uint64_t(__builtin_popcountll(m)); }
 
+// Eight lanes as GCC vector types: the SSE2 build lowers them to two 128-bit
+// halves, the AVX2 build to one 256-bit register; each lane is the IEEE
+// operation the scalar stages perform.
+typedef float v8f __attribute__((vector_size(32)));
+typedef int32_t v8i __attribute__((vector_size(32)));
+typedef uint32_t v8u __attribute__((vector_size(32)));
+
+inline v8f splat(float x) { return v8f{x, x, x, x, x, x, x, x}; }
+inline v8f clamp01v(v8f v) {
+    v = v > 0.0f ? v : splat(0.0f);  // NaN -> 0
+    return v < 1.0f ? v : splat(1.0f);
+}
+inline v8u to_unorm8v(v8f c) {
+    v8f v = clamp01v(c) * 255.0f;
+    v = (v + 8388608.0f) - 8388608.0f;
+    return (v8u)__builtin_convertvector(v, v8i);
+}
+// Bit k set when lane k of a comparison result is true (all ones).
+inline uint32_t bits8(v8i m) {
+#if defined(__AVX2__)
+    typedef float v8sf __attribute__((vector_size(32)));
+    return uint32_t(__builtin_ia32_movmskps256((v8sf)m));
+#else
+    typedef int32_t v4i __attribute__((vector_size(16)));
+    typedef float v4sf __attribute__((vector_size(16)));
+    const v4i lo = __builtin_shufflevector(m, m, 0, 1, 2, 3), hi = __builtin_shufflevector(m, m, 4, 5, 6, 7);
+    return uint32_t(__builtin_ia32_movmskps((v4sf)lo)) | (uint32_t(__builtin_ia32_movmskps((v4sf)hi)) << 4);
+#endif
+}
+
+// The depth of 8 lanes of a row (raster/setup.cpp: z0 + floor(zd + 1/2), clamped).
+inline v8i depth_row(float zrow_a, float zdx, v8f fx, int32_t z0) {
+    v8f d = (splat(zrow_a) + splat(zdx) * fx) + 0.5f;
+    d = d > -33554432.0f ? d : splat(-33554432.0f);
+    d = d < 33554432.0f ? d : splat(33554432.0f);
+    v8i ti = __builtin_convertvector(d, v8i);
+    ti += (v8i)(__builtin_convertvector(ti, v8f) > d);  // -1 where the truncation rounded up
+    v8i z = ti + z0;
+    z = z > 0 ? z : v8i{};
+    return z < int32_t(kDepthMax) ? z : v8i{} + int32_t(kDepthMax);
+}
+
+inline v8u pack_row(v8f r, v8f g, v8f b, v8f a) {
+    return to_unorm8v(r) | (to_unorm8v(g) << 8) | (to_unorm8v(b) << 16) | (to_unorm8v(a) << 24);
+}
+
+inline v8f load8f(const float* p) {
+    v8f v;
+    std::memcpy(&v, p, sizeof(v));
+    return v;
+}
+
+
 // Lane coordinates relative to the primitive's anchor (exact small integers).
 struct LaneXY {
     alignas(32) float fx[L], fy[L];
@@ -170,11 +223,13 @@ void stage_polygon_stipple(const Prim& p, const Target&, FragBlock& b) {
 
 // Window depth of each lane, 24-bit (see raster/setup.cpp: z0 + floor(z + 1/2)).
 void stage_depth_interp(const Prim& p, const Target&, FragBlock& b) {
+#ifdef GLSHIM_ISA_SCALAR
+    // The reference: lane by lane, the same operations as depth_row.
     const LaneXY xy(p, b);
-    const float a = p.z.a, dx = p.z.dx, dy = p.z.dy;
+    const float za = p.z.a, zdx = p.z.dx, zdy = p.z.dy;
     const int32_t z0 = p.z0;
     for (int l = b.l0; l < b.l1; ++l) {
-        float d = ((a + dy * xy.fy[l]) + dx * xy.fx[l]) + 0.5f;
+        float d = ((za + zdy * xy.fy[l]) + zdx * xy.fx[l]) + 0.5f;
         d = d > -33554432.0f ? d : -33554432.0f;
         d = d < 33554432.0f ? d : 33554432.0f;
         int32_t t = int32_t(d);
@@ -184,6 +239,16 @@ void stage_depth_interp(const Prim& p, const Target&, FragBlock& b) {
         z = z < int32_t(kDepthMax) ? z : int32_t(kDepthMax);
         b.z[l] = uint32_t(z);
     }
+#else
+    const v8f fx = splat(float(b.bx - p.ox)) + v8f{0, 1, 2, 3, 4, 5, 6, 7};
+    const float za = p.z.a, zdx = p.z.dx, zdy = p.z.dy;
+    const int32_t z0 = p.z0;
+    for (int r = b.l0 >> 3; r < (b.l1 >> 3); ++r) {
+        const float fy = float(b.by - p.oy + r);
+        const v8i z = depth_row(za + zdy * fy, zdx, fx, z0);
+        std::memcpy(b.z + 8 * r, &z, sizeof(z));
+    }
+#endif
 }
 
 // 3.5.1 eq. 3.4: perspective-correct barycentrics p1 = q1 / s, p2 = q2 / s.
@@ -289,35 +354,6 @@ void stage_alpha(const Prim& p, const Target&, FragBlock& b) {
     b.mask &= bits_of(pass);
 }
 
-inline bool stencil_compare(CompareFunc f, uint32_t ref, uint32_t s) {
-    switch (f) {
-    case CompareFunc::Never: return false;
-    case CompareFunc::Less: return ref < s;
-    case CompareFunc::Equal: return ref == s;
-    case CompareFunc::Lequal: return ref <= s;
-    case CompareFunc::Greater: return ref > s;
-    case CompareFunc::Notequal: return ref != s;
-    case CompareFunc::Gequal: return ref >= s;
-    case CompareFunc::Always: return true;
-    }
-    return true;
-}
-
-// 4.1.5: the new stencil value under an op (8 bits).
-inline uint32_t stencil_apply(StencilOp op, uint32_t s, uint32_t ref) {
-    switch (op) {
-    case StencilOp::Keep: return s;
-    case StencilOp::Zero: return 0;
-    case StencilOp::Replace: return ref;
-    case StencilOp::Incr: return s < 255u ? s + 1 : 255u;
-    case StencilOp::Decr: return s > 0u ? s - 1 : 0u;
-    case StencilOp::Invert: return ~s & 0xFFu;
-    case StencilOp::IncrWrap: return (s + 1) & 0xFFu;
-    case StencilOp::DecrWrap: return (s - 1) & 0xFFu;
-    }
-    return s;
-}
-
 // 4.1.5 + 4.1.6: stencil test, depth test, then the stencil op of each
 // outcome and the depth write, in that order; the depth/stencil words change
 // only for fragments that reached the tests.
@@ -343,24 +379,53 @@ void stage_stencil_depth(const Prim& p, const Target& t, FragBlock& b) {
         const FragmentParams& fp = *p.params;
         const uint32_t ref = fp.stencil_ref, vm = fp.stencil_value_mask, wm = fp.stencil_write_mask;
         const uint32_t rm = ref & vm;
-        uint64_t sp = 0;
-        for (uint64_t m = in; m; m &= m - 1) {
-            const int l = __builtin_ctzll(m);
-            const uint32_t s = b.dst_depth[l] >> kStencilShift;
-            if (stencil_compare(k.stencil_func, rm, s & vm)) sp |= uint64_t(1) << l;
+        const int l0 = b.l0, l1 = b.l1;
+        alignas(32) uint32_t sv[L] = {}, sm[L] = {};
+        for (int l = l0; l < l1; ++l) {
+            sv[l] = b.dst_depth[l] >> kStencilShift;
+            sm[l] = sv[l] & vm;
         }
+        // 4.1.5: ref OP (stored & mask), both masked.
+        alignas(32) uint8_t spass[L] = {};
+        switch (k.stencil_func) {
+        case CompareFunc::Never: break;
+        case CompareFunc::Less: for (int l = l0; l < l1; ++l) spass[l] = rm < sm[l]; break;
+        case CompareFunc::Equal: for (int l = l0; l < l1; ++l) spass[l] = rm == sm[l]; break;
+        case CompareFunc::Lequal: for (int l = l0; l < l1; ++l) spass[l] = rm <= sm[l]; break;
+        case CompareFunc::Greater: for (int l = l0; l < l1; ++l) spass[l] = rm > sm[l]; break;
+        case CompareFunc::Notequal: for (int l = l0; l < l1; ++l) spass[l] = rm != sm[l]; break;
+        case CompareFunc::Gequal: for (int l = l0; l < l1; ++l) spass[l] = rm >= sm[l]; break;
+        case CompareFunc::Always: for (int l = l0; l < l1; ++l) spass[l] = 1; break;
+        }
+        const uint64_t sp = bits_of(spass);
         const uint64_t fail = in & ~sp, zfail = in & sp & ~zp, pass = in & sp & zp;
+        // The new stencil value of each lane under the op of its outcome.
+        alignas(32) uint32_t ns[L];
+        for (int l = l0; l < l1; ++l) ns[l] = sv[l];
+        const struct {
+            uint64_t lanes;
+            StencilOp op;
+        } outcomes[3] = {{fail, k.stencil_fail}, {zfail, k.stencil_zfail}, {pass, k.stencil_zpass}};
+        for (const auto& o : outcomes) {
+            if (!o.lanes || o.op == StencilOp::Keep) continue;
+            alignas(32) uint32_t v[L];
+            switch (o.op) {
+            case StencilOp::Keep: break;
+            case StencilOp::Zero: for (int l = l0; l < l1; ++l) v[l] = 0u; break;
+            case StencilOp::Replace: for (int l = l0; l < l1; ++l) v[l] = ref; break;
+            case StencilOp::Incr: for (int l = l0; l < l1; ++l) v[l] = sv[l] < 255u ? sv[l] + 1u : 255u; break;
+            case StencilOp::Decr: for (int l = l0; l < l1; ++l) v[l] = sv[l] > 0u ? sv[l] - 1u : 0u; break;
+            case StencilOp::Invert: for (int l = l0; l < l1; ++l) v[l] = ~sv[l] & 0xFFu; break;
+            case StencilOp::IncrWrap: for (int l = l0; l < l1; ++l) v[l] = (sv[l] + 1u) & 0xFFu; break;
+            case StencilOp::DecrWrap: for (int l = l0; l < l1; ++l) v[l] = (sv[l] - 1u) & 0xFFu; break;
+            }
+            for (int l = l0; l < l1; ++l)
+                if ((o.lanes >> l) & 1u) ns[l] = (sv[l] & ~wm) | (v[l] & wm);
+        }
         alignas(32) uint32_t w[L];
-        for (uint64_t m = in; m; m &= m - 1) {
-            const int l = __builtin_ctzll(m);
-            const uint64_t bit = uint64_t(1) << l;
-            const uint32_t word = b.dst_depth[l];
-            const uint32_t s = word >> kStencilShift;
-            const StencilOp op = (fail & bit) ? k.stencil_fail : (zfail & bit) ? k.stencil_zfail : k.stencil_zpass;
-            const uint32_t ns = (s & ~wm) | (stencil_apply(op, s, ref) & wm);
-            uint32_t z = word & kDepthMax;
-            if (ZW && (pass & bit)) z = b.z[l];
-            w[l] = (ns << kStencilShift) | z;
+        for (int l = l0; l < l1; ++l) {
+            const uint32_t z = (ZW && ((pass >> l) & 1u)) ? b.z[l] : (b.dst_depth[l] & kDepthMax);
+            w[l] = (ns[l] << kStencilShift) | z;
         }
         store_block(t.depth, t.width, b, w, in);
         b.mask = pass;
@@ -451,9 +516,17 @@ void stage_blend_src_alpha(const Prim&, const Target& t, FragBlock& b) {
 // ------------------------------------------------------------------ writes
 
 inline void pack_colors(const FragBlock& b, uint32_t* w) {
+#ifdef GLSHIM_ISA_SCALAR
     for (int l = b.l0; l < b.l1; ++l)
         w[l] = to_unorm8(b.color[0][l]) | (to_unorm8(b.color[1][l]) << 8) | (to_unorm8(b.color[2][l]) << 16) |
                (to_unorm8(b.color[3][l]) << 24);
+    return;
+#endif
+    for (int r = b.l0 >> 3; r < (b.l1 >> 3); ++r) {
+        const v8u v = pack_row(load8f(b.color[0] + 8 * r), load8f(b.color[1] + 8 * r), load8f(b.color[2] + 8 * r),
+                               load8f(b.color[3] + 8 * r));
+        std::memcpy(w + 8 * r, &v, sizeof(v));
+    }
 }
 
 // 4.1.9 logic op on the packed words (every channel), 0..15 = CLEAR .. SET.
@@ -511,36 +584,6 @@ void stage_write(const Prim& p, const Target& t, FragBlock& b) {
 // blend and per-fragment linear fog, colour written unmasked. Row by row,
 // only rows with live fragments, every formula exactly the composed stages'
 // (the same bytes as the composed routine of the same key).
-// Eight lanes as GCC vector types: the SSE2 build lowers them to two 128-bit
-// halves, the AVX2 build to one 256-bit register; each lane is the IEEE
-// operation the scalar stages perform.
-typedef float v8f __attribute__((vector_size(32)));
-typedef int32_t v8i __attribute__((vector_size(32)));
-typedef uint32_t v8u __attribute__((vector_size(32)));
-
-inline v8f splat(float x) { return v8f{x, x, x, x, x, x, x, x}; }
-inline v8f clamp01v(v8f v) {
-    v = v > 0.0f ? v : splat(0.0f);  // NaN -> 0
-    return v < 1.0f ? v : splat(1.0f);
-}
-inline v8u to_unorm8v(v8f c) {
-    v8f v = clamp01v(c) * 255.0f;
-    v = (v + 8388608.0f) - 8388608.0f;
-    return (v8u)__builtin_convertvector(v, v8i);
-}
-// Bit k set when lane k of a comparison result is true (all ones).
-inline uint32_t bits8(v8i m) {
-#if defined(__AVX2__)
-    typedef float v8sf __attribute__((vector_size(32)));
-    return uint32_t(__builtin_ia32_movmskps256((v8sf)m));
-#else
-    typedef int32_t v4i __attribute__((vector_size(16)));
-    typedef float v4sf __attribute__((vector_size(16)));
-    const v4i lo = __builtin_shufflevector(m, m, 0, 1, 2, 3), hi = __builtin_shufflevector(m, m, 4, 5, 6, 7);
-    return uint32_t(__builtin_ia32_movmskps((v4sf)lo)) | (uint32_t(__builtin_ia32_movmskps((v4sf)hi)) << 4);
-#endif
-}
-
 template <int Depth /*0 off, 1 less, 2 lequal*/, bool ZW, bool Smooth, bool Blend, bool Fog>
 void fused_fill(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& tally) {
     const uint64_t mask = b.mask;
@@ -579,14 +622,7 @@ void fused_fill(const Prim& p, const Target& t, FragBlock& b, raster::FragTally&
             if (full) std::memcpy(&zold, zrow, sizeof(zold));
             else for (int k = 0; k < ncols; ++k) zold[k] = zrow[k];
             // The composed stage_depth_interp, lane for lane.
-            v8f d = (splat(za + zdy * fy) + splat(zdx) * fx) + 0.5f;
-            d = d > -33554432.0f ? d : splat(-33554432.0f);
-            d = d < 33554432.0f ? d : splat(33554432.0f);
-            v8i ti = __builtin_convertvector(d, v8i);
-            ti += (v8i)(__builtin_convertvector(ti, v8f) > d);  // -1 where the truncation rounded up
-            v8i z = ti + z0;
-            z = z > 0 ? z : v8i{} ;
-            z = z < int32_t(kDepthMax) ? z : v8i{} + int32_t(kDepthMax);
+            const v8i z = depth_row(za + zdy * fy, zdx, fx, z0);
             const v8u zin = (v8u)z;
             // Both in [0, 2^24): the signed comparison is the unsigned one.
             const v8i st = (v8i)(zold & kDepthMax);
@@ -637,8 +673,7 @@ void fused_fill(const Prim& p, const Target& t, FragBlock& b, raster::FragTally&
                 col[c] = clamp01v(clamp01v(col[c]) * a + d * (splat(1.0f) - a));
             }
         }
-        const v8u w = to_unorm8v(col[0]) | (to_unorm8v(col[1]) << 8) | (to_unorm8v(col[2]) << 16) |
-                      (to_unorm8v(col[3]) << 24);
+        const v8u w = pack_row(col[0], col[1], col[2], col[3]);
         if (rm == 0xFFu && full) {
             std::memcpy(crow, &w, sizeof(w));
         } else {
@@ -666,7 +701,7 @@ BlockFn fused_for(const FragmentKey& k) {
 #ifdef GLSHIM_ISA_SCALAR
     (void)k;
     return nullptr;
-#endif
+#else
     if (k.polygon_stipple || k.coverage || k.alpha_func != CompareFunc::Always || k.stencil || k.color_sum ||
         k.logic || k.color != MaskClass::All || k.shade == ShadeKind::Phong)
         return nullptr;
@@ -682,6 +717,7 @@ BlockFn fused_for(const FragmentKey& k) {
     if (k.depth_func == CompareFunc::Lequal)
         return k.depth_write ? fused_shade<2, true>(sm, k.blend, fog) : fused_shade<2, false>(sm, k.blend, fog);
     return nullptr;
+#endif
 }
 
 // ------------------------------------------------------------------ composition

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "fragment/routine.h"
 #include "state/context.h"
 
 namespace glshim {
@@ -27,6 +28,8 @@ void Stats::report(Context& ctx, const char* when) {
     std::fprintf(stderr, "  raster: %llu triangles, %llu lines, %llu points; %llu fragments tested, %llu written\n",
                  (unsigned long long)rs.triangles, (unsigned long long)rs.lines, (unsigned long long)rs.points,
                  (unsigned long long)rs.fragments_tested, (unsigned long long)rs.fragments_written);
+    std::fprintf(stderr, "  fragment stages: %s%s\n", fragment::isa_name(fragment::active_isa()),
+                 fragment::fused_allowed() ? "" : " (fused routines off)");
     for (auto& [name, n] : ctx.rasterizer.path_counts())
         std::fprintf(stderr, "  raster path %-40s %12llu fragments\n", name.c_str(), (unsigned long long)n);
     vertex_paths.clear();

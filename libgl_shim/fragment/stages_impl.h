@@ -54,15 +54,36 @@ typedef int32_t v8i __attribute__((vector_size(32)));
 typedef uint32_t v8u __attribute__((vector_size(32)));
 
 inline v8f splat(float x) { return v8f{x, x, x, x, x, x, x, x}; }
-inline v8f clamp01v(v8f v) {
-    v = v > 0.0f ? v : splat(0.0f);  // NaN -> 0
-    return v < 1.0f ? v : splat(1.0f);
+
+// maxps / minps: the result is the second operand when either is NaN (or
+// both are zero), which is exactly `a > b ? a : b` / `a < b ? a : b` of the
+// scalar code with b the constant bound.
+#if defined(__AVX2__)
+inline v8f vmax(v8f a, v8f b) { return __builtin_ia32_maxps256(a, b); }
+inline v8f vmin(v8f a, v8f b) { return __builtin_ia32_minps256(a, b); }
+// Round to nearest, ties to even (the raster stage runs in the default
+// rounding mode): for 0 <= v < 2^23 the scalar (v + 2^23) - 2^23 trick.
+inline v8i vround(v8f a) { return __builtin_ia32_cvtps2dq256(a); }
+#else
+typedef float v4f __attribute__((vector_size(16)));
+typedef int32_t v4i __attribute__((vector_size(16)));
+inline v4f lo4(v8f a) { return __builtin_shufflevector(a, a, 0, 1, 2, 3); }
+inline v4f hi4(v8f a) { return __builtin_shufflevector(a, a, 4, 5, 6, 7); }
+inline v8f join(v4f l, v4f h) { return __builtin_shufflevector(l, h, 0, 1, 2, 3, 4, 5, 6, 7); }
+inline v8f vmax(v8f a, v8f b) {
+    return join(__builtin_ia32_maxps(lo4(a), lo4(b)), __builtin_ia32_maxps(hi4(a), hi4(b)));
 }
-inline v8u to_unorm8v(v8f c) {
-    v8f v = clamp01v(c) * 255.0f;
-    v = (v + 8388608.0f) - 8388608.0f;
-    return (v8u)__builtin_convertvector(v, v8i);
+inline v8f vmin(v8f a, v8f b) {
+    return join(__builtin_ia32_minps(lo4(a), lo4(b)), __builtin_ia32_minps(hi4(a), hi4(b)));
 }
+inline v8i vround(v8f a) {
+    const v4i l = __builtin_ia32_cvtps2dq(lo4(a)), h = __builtin_ia32_cvtps2dq(hi4(a));
+    return __builtin_shufflevector(l, h, 0, 1, 2, 3, 4, 5, 6, 7);
+}
+#endif
+
+inline v8f clamp01v(v8f v) { return vmin(vmax(v, splat(0.0f)), splat(1.0f)); }  // NaN -> 0
+inline v8u to_unorm8v(v8f c) { return (v8u)vround(clamp01v(c) * 255.0f); }
 // Bit k set when lane k of a comparison result is true (all ones).
 inline uint32_t bits8(v8i m) {
 #if defined(__AVX2__)
@@ -79,8 +100,7 @@ inline uint32_t bits8(v8i m) {
 // The depth of 8 lanes of a row (raster/setup.cpp: z0 + floor(zd + 1/2), clamped).
 inline v8i depth_row(float zrow_a, float zdx, v8f fx, int32_t z0) {
     v8f d = (splat(zrow_a) + splat(zdx) * fx) + 0.5f;
-    d = d > -33554432.0f ? d : splat(-33554432.0f);
-    d = d < 33554432.0f ? d : splat(33554432.0f);
+    d = vmin(vmax(d, splat(-33554432.0f)), splat(33554432.0f));
     v8i ti = __builtin_convertvector(d, v8i);
     ti += (v8i)(__builtin_convertvector(ti, v8f) > d);  // -1 where the truncation rounded up
     v8i z = ti + z0;

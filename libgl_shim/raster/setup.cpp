@@ -169,7 +169,7 @@ bool setup_triangle(const SetupContext& sc, const Vertex& a, const Vertex& b, co
 // parallel to the segment, which one includes centres lying exactly on it
 // (the fill rule of triangles applied to the parallelogram of the line).
 bool setup_line(const SetupContext& sc, const Vertex& a, const Vertex& b, const float* flat_color,
-                Prim& p) {
+                Prim& p, bool project_t) {
     const int64_t xa = snap_to_fixed(a.x), ya = snap_to_fixed(a.y);
     const int64_t xb = snap_to_fixed(b.x), yb = snap_to_fixed(b.y);
     p.line = LineCoverage{};  // no columns: the stipple counter does not advance
@@ -215,14 +215,27 @@ bool setup_line(const SetupContext& sc, const Vertex& a, const Vertex& b, const 
                int(floor_div(ya + kFixedOne / 2, kFixedOne)), p);
     p.line = L;
 
-    // The interpolation parameter t of a fragment is measured along the major
-    // axis: t = (u_c - u_a) / (u_b - u_a), the form llvmpipe uses, equal to
-    // 3.4.1's projection for axis-aligned lines.
-    const double inv = 1.0 / double(L.ub - L.ua);
-    const int origin_u = L.x_major ? p.ox : p.oy;
     PlaneD l1;
-    l1.a = double(int64_t(origin_u) * kFixedOne - L.ua) * inv;
-    (L.x_major ? l1.dx : l1.dy) = double(kFixedOne) * inv;
+    if (project_t) {
+        // Antialiased lines (3.4.2) cover a rectangle around the segment, so
+        // a fragment's t is 3.4.1's equation 3.1 itself, the projection of its
+        // centre p_r onto the segment: t = (p_r - p_a).(p_b - p_a) / |p_b - p_a|^2.
+        // (With t along the major axis only, the depth of fragments off the
+        // centre line would drift by the slope times their distance from it.)
+        const double dx = double(xb - xa), dy = double(yb - ya);
+        const double inv = 1.0 / (dx * dx + dy * dy);
+        l1.a = (double(int64_t(p.ox) * kFixedOne - xa) * dx + double(int64_t(p.oy) * kFixedOne - ya) * dy) * inv;
+        l1.dx = double(kFixedOne) * dx * inv;
+        l1.dy = double(kFixedOne) * dy * inv;
+    } else {
+        // The interpolation parameter t of a fragment is measured along the
+        // major axis: t = (u_c - u_a) / (u_b - u_a), the form llvmpipe uses,
+        // equal to 3.4.1's projection for axis-aligned lines.
+        const double inv = 1.0 / double(L.ub - L.ua);
+        const int origin_u = L.x_major ? p.ox : p.oy;
+        l1.a = double(int64_t(origin_u) * kFixedOne - L.ua) * inv;
+        (L.x_major ? l1.dx : l1.dy) = double(kFixedOne) * inv;
+    }
     set_interpolation(sc, l1, PlaneD{}, &a, &b, nullptr, flat_color, p);
     return true;
 }

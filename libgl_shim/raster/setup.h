@@ -35,8 +35,10 @@ inline bool inside_guard_band(const Vertex& v) {
 // degenerate); `flat_color` is the provoking vertex's var[0..3] when flat.
 bool setup_triangle(const SetupContext& sc, const Vertex& a, const Vertex& b, const Vertex& c,
                     const float* flat_color, Prim& out);
+// project_t: a fragment's t by 3.4.1's projection of its centre onto the
+// segment (antialiased lines) instead of along the major axis.
 bool setup_line(const SetupContext& sc, const Vertex& a, const Vertex& b, const float* flat_color,
-                Prim& out);
+                Prim& out, bool project_t = false);
 bool setup_point(const SetupContext& sc, const Vertex& v, Prim& out);
 void setup_clear(const PixelRect& box, bool color, uint32_t rgba, uint32_t color_write_mask,
                  uint32_t depth_stencil_mask, uint32_t depth_stencil_value, Prim& out);

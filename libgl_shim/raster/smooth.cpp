@@ -250,7 +250,7 @@ bool setup_smooth_line(const SetupContext& sc, const Vertex& a, const Vertex& b,
     SetupContext wide = sc;
     wide.clip = kUnbounded;
     wide.line_width = 1;
-    const bool ok = setup_line(wide, a, b, flat_color, p);
+    const bool ok = setup_line(wide, a, b, flat_color, p, /*project_t=*/true);
     columns = p.line.stipple.columns();
     if (!ok) return false;  // zero length: zero area (3.4.3)
     const LineCoverage L = p.line;

@@ -13,8 +13,9 @@
 namespace glshim::trace {
 namespace {
 
-// The arrays in the order 2.8 transfers an element (the vertex last).
-enum Kind { kEdge, kTex, kColor, kIndex, kNormal, kVertex, kKinds };
+// The arrays in the order 2.8 transfers an element (the vertex last); GL 1.4
+// adds the secondary colour and the fog coordinate after the colour.
+enum Kind { kEdge, kTex, kColor, kSecondary, kFog, kIndex, kNormal, kVertex, kKinds };
 
 struct KindInfo {
     ClientArray VertexArrayState::*member;
@@ -28,6 +29,9 @@ constexpr KindInfo kInfo[kKinds] = {
     {&VertexArrayState::edge_flag, "glEdgeFlagPointer", "glEdgeFlag", GL_EDGE_FLAG_ARRAY, false},
     {&VertexArrayState::texcoord, "glTexCoordPointer", "glTexCoord", GL_TEXTURE_COORD_ARRAY, true},
     {&VertexArrayState::color, "glColorPointer", "glColor", GL_COLOR_ARRAY, true},
+    {&VertexArrayState::secondary_color, "glSecondaryColorPointer", "glSecondaryColor", GL_SECONDARY_COLOR_ARRAY,
+     true},
+    {&VertexArrayState::fog_coord, "glFogCoordPointer", "glFogCoord", GL_FOG_COORDINATE_ARRAY, false},
     {&VertexArrayState::index, "glIndexPointer", "glIndex", GL_INDEX_ARRAY, false},
     {&VertexArrayState::normal, "glNormalPointer", "glNormal", GL_NORMAL_ARRAY, false},
     {&VertexArrayState::vertex, "glVertexPointer", "glVertex", GL_VERTEX_ARRAY, true},
@@ -49,7 +53,7 @@ struct Written {
 Written* const g_written = new Written[kKinds];
 
 int components(Kind k, const ClientArray& a) {
-    if (k == kEdge || k == kIndex) return 1;
+    if (k == kEdge || k == kIndex || k == kFog) return 1;
     if (k == kNormal) return 3;
     return a.size;
 }
@@ -204,7 +208,7 @@ void trace_array_element(Context* ctx, GLint i) {
             } else {
                 const Elem e = elem_of_array(kind, a);
                 out += kInfo[k].immediate;
-                append_int(out, components(kind, a));
+                if (kind != kFog) append_int(out, components(kind, a));  // glFogCoordfv, glFogCoorddv
                 out += type_suffix(e);
                 out += "v(";
                 ok = append_array(out, p, size_t(components(kind, a)), e, false) && ok;

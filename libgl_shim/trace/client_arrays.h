@@ -28,10 +28,11 @@ struct Context;
 
 namespace glshim::trace {
 
-// The six client-array enables (edge flag, texture coordinates, colour,
-// index, normal, vertex) of `ctx`, for glInterleavedArrays.
+// The eight client-array enables (edge flag, texture coordinates, colour,
+// secondary colour, fog coordinate, index, normal, vertex) of `ctx`, for
+// glInterleavedArrays.
 struct ArrayEnables {
-    bool on[6] = {};
+    bool on[8] = {};
 };
 ArrayEnables array_enables(const Context* ctx);
 

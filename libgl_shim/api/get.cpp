@@ -88,10 +88,10 @@ bool query(Context& c, GLenum pname, Values& out) {
         // rasterization
         case GL_POINT_SIZE: return floats({c.rast.point_size});
         case GL_POINT_SIZE_RANGE: return floats({1.0, kMaxPointSize});
-        case GL_POINT_SIZE_GRANULARITY: return floats({1.0});
+        case GL_POINT_SIZE_GRANULARITY: return floats({0.1});  // smooth points: sizes used unrounded (raster/smooth.cpp)
         case GL_LINE_WIDTH: return floats({c.rast.line_width});
         case GL_LINE_WIDTH_RANGE: return floats({1.0, kMaxLineWidth});
-        case GL_LINE_WIDTH_GRANULARITY: return floats({1.0});
+        case GL_LINE_WIDTH_GRANULARITY: return floats({0.1});  // smooth lines: widths used unrounded
         case GL_ALIASED_POINT_SIZE_RANGE: return floats({1.0, kMaxPointSize});
         case GL_ALIASED_LINE_WIDTH_RANGE: return floats({1.0, kMaxLineWidth});
         case GL_LINE_STIPPLE_PATTERN: return ints({double(c.rast.line_stipple_pattern)});

@@ -110,9 +110,22 @@ void run_stages(const raster::Prim& p, const raster::Target& t, FragBlock& b, ra
     // Only the rows holding live fragments are computed.
     b.l0 = (__builtin_ctzll(b.mask) >> 3) << 3;
     b.l1 = ((63 - __builtin_clzll(b.mask)) | 7) + 1;
-    for (int i = 0; i < r.nstages; ++i) {
+    const int first_dst = t.color2 ? r.first_color_destination : r.nstages;
+    for (int i = 0; i < first_dst; ++i) {
         r.stages[i](p, t, b);
         if (!b.mask) return;
+    }
+    if (first_dst < r.nstages) {
+        // 4.2.1 GL_FRONT_AND_BACK: the same fragments blended into and written
+        // to each buffer against its own destination colour.
+        float colour[4][kLanes];
+        std::memcpy(colour, b.color, sizeof(colour));
+        for (int i = first_dst; i < r.nstages; ++i) r.stages[i](p, t, b);
+        std::memcpy(b.color, colour, sizeof(colour));
+        raster::Target second = t;
+        second.color = t.color2;
+        second.color2 = nullptr;
+        for (int i = first_dst; i < r.nstages; ++i) r.stages[i](p, second, b);
     }
     tally.passed += uint64_t(__builtin_popcountll(b.mask));
 }

@@ -31,6 +31,7 @@ struct FragmentRoutine {
     BlockFn entry = nullptr;      // what traversal calls: fused, or run_stages
     bool fused = false;
     int nstages = 0;
+    int first_color_destination = 0;  // index of the first stage that reads or writes the colour buffer
     StageFn stages[kMaxStages] = {};
     const char* stage_names[kMaxStages] = {};
     std::string name;             // describe(key) + the stages, for GLSHIM_STATS

@@ -365,12 +365,13 @@ void stage_coverage(const Prim& p, const Target&, FragBlock& b) {
 
 // ------------------------------------------------------------------ tests
 
-// 4.1.4: alpha test against the reference (both in [0,1]).
+// 4.1.4: alpha test against the reference, both converted to the
+// framebuffer's 8-bit fixed point with the colour conversion (2.14.9).
 template <CompareFunc F>
 void stage_alpha(const Prim& p, const Target&, FragBlock& b) {
-    const float ref = p.params->alpha_ref;
+    const uint32_t ref = p.params->alpha_ref8;
     alignas(32) uint8_t pass[L] = {};
-    for (int l = b.l0; l < b.l1; ++l) pass[l] = comparef<F>(clamp01(b.color[3][l]), ref) ? 1 : 0;
+    for (int l = b.l0; l < b.l1; ++l) pass[l] = compare<F>(to_unorm8(b.color[3][l]), ref) ? 1 : 0;
     b.mask &= bits_of(pass);
 }
 
@@ -843,6 +844,7 @@ void build(FragmentRoutine& r) {
         b.add(&stage_depth_interp, "z");
         b.add(sd, k.stencil ? "stencil+depth" : "depth");
     }
+    r.first_color_destination = r.nstages;
     if (k.blend) {
         const bool std_blend = k.blend_equation == BlendEquation::Add && k.src_rgb == BlendFactor::SrcAlpha &&
                                k.src_alpha == BlendFactor::SrcAlpha && k.dst_rgb == BlendFactor::OneMinusSrcAlpha &&

@@ -89,6 +89,7 @@ struct Target {
     uint32_t* color = nullptr;
     uint32_t* depth = nullptr;
     int width = 0, height = 0;
+    uint32_t* color2 = nullptr;  // Framebuffer::color2 (GL_FRONT_AND_BACK), or null
 };
 
 // Fragment counts of one run of a kernel (local, no sharing).

@@ -27,6 +27,9 @@ struct Framebuffer {
     int width = 0, height = 0;
     std::vector<uint32_t> color;
     std::vector<uint32_t> depth;
+    // GL_FRONT_AND_BACK: a second colour buffer that receives the same
+    // fragments (blending and logic ops read its own destination); null: none.
+    std::vector<uint32_t>* color2 = nullptr;
     void resize(int w, int h) {
         width = w;
         height = h;

@@ -214,13 +214,14 @@ bool RasterizerImpl::ready() {
     if (!fb || fb->width <= 0 || fb->height <= 0) return false;
     const size_t n = size_t(fb->width) * size_t(fb->height);
     if (fb->color.size() < n || fb->depth.size() < n) return false;
+    uint32_t* const color2 = fb->color2 && fb->color2->size() >= n ? fb->color2->data() : nullptr;
     if (fb->width != fb_w_ || fb->height != fb_h_ || fb->color.data() != target_.color ||
-        fb->depth.data() != target_.depth) {
+        fb->depth.data() != target_.depth || color2 != target_.color2) {
         // The framebuffer changed under us: finish the queued work first.
         if (cur_open_) flush();
         fb_w_ = fb->width;
         fb_h_ = fb->height;
-        target_ = Target{fb->color.data(), fb->depth.data(), fb->width, fb->height};
+        target_ = Target{fb->color.data(), fb->depth.data(), fb->width, fb->height, color2};
         state_dirty_ = true;
     }
     if (state_dirty_) {

@@ -262,8 +262,9 @@ void clear_region(const Prim& p, const PixelRect& r, const Target& t) {
     const ClearParams& c = p.clear;
     const size_t w = size_t(t.width);
     for (int y = r.y0; y < r.y1; ++y) {
-        if (c.color && c.color_write_mask) {
-            uint32_t* row = t.color + size_t(y) * w;
+        for (uint32_t* buf : {t.color, t.color2}) {
+            if (!buf || !c.color || !c.color_write_mask) continue;
+            uint32_t* row = buf + size_t(y) * w;
             if (c.color_write_mask == ~0u) {
                 std::fill(row + r.x0, row + r.x1, c.rgba);
             } else {
@@ -284,6 +285,12 @@ void clear_region(const Prim& p, const PixelRect& r, const Target& t) {
     }
 }
 
+// Two colour buffers (GL_FRONT_AND_BACK) take the composed stages, which
+// blend and write each buffer against its own destination.
+inline BlockFn entry_of(const Prim& p, const Target& t) {
+    return t.color2 ? &fragment::run_stages : p.routine->entry;
+}
+
 }  // namespace
 
 void rasterize(const Prim& p, const PixelRect& region, const Target& t, FragTally& tally) {
@@ -294,13 +301,13 @@ void rasterize(const Prim& p, const PixelRect& region, const Target& t, FragTall
     }
     switch (p.kind) {
     case PrimKind::Triangle:
-        rasterize_triangle(p, region, t, p.routine->entry, tally);
+        rasterize_triangle(p, region, t, entry_of(p, t), tally);
         break;
     case PrimKind::Line:
-        rasterize_line(p, region, t, p.routine->entry, tally);
+        rasterize_line(p, region, t, entry_of(p, t), tally);
         break;
     case PrimKind::Point:
-        rasterize_rect(p, region, t, p.routine->entry, tally);
+        rasterize_rect(p, region, t, entry_of(p, t), tally);
         break;
     case PrimKind::Clear:
         clear_region(p, region, t);

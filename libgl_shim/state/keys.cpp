@@ -63,10 +63,13 @@ FragmentKey fragment_key(const raster::DrawState& s) {
         k.depth_func = CompareFunc::Always;
         k.depth_write = false;
     }
-    // 4.1.9: with the logic op enabled (RGBA), blending is off; COPY is the identity.
-    if (s.logic_op_enabled && s.logic_op != 3) {
-        k.logic = true;
-        k.logic_op = s.logic_op;
+    // 4.1.9: with the logic op enabled (RGBA), blending is off; COPY is the
+    // identity (the source is written as it is, still without blending).
+    if (s.logic_op_enabled) {
+        if (s.logic_op != 3) {
+            k.logic = true;
+            k.logic_op = s.logic_op;
+        }
     } else if (s.blend) {
         k.blend = true;
         k.blend_equation = s.blend_equation;
@@ -122,6 +125,12 @@ FragmentKey fragment_key(const raster::DrawState& s) {
 FragmentParams fragment_params(const raster::DrawState& s) {
     FragmentParams p;
     p.alpha_ref = clamp01(s.alpha_ref);
+    // 4.1.4: the reference is converted to fixed point like a colour component.
+    {
+        float v = p.alpha_ref * 255.0f;
+        v = (v + 8388608.0f) - 8388608.0f;
+        p.alpha_ref8 = uint32_t(int32_t(v));
+    }
     // 4.1.5: the reference is clamped to [0, 2^s - 1]; masks keep s bits.
     p.stencil_ref = uint32_t(std::clamp(s.stencil_ref, 0, 255));
     p.stencil_value_mask = s.stencil_value_mask & 0xFFu;

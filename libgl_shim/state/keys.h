@@ -109,6 +109,7 @@ using BlockShadeFn = void (*)(const void* user, FragBlock& block);
 // Values the stages read that do not change code.
 struct FragmentParams {
     float alpha_ref = 0.0f;          // in [0,1]
+    uint32_t alpha_ref8 = 0;         // round(alpha_ref * 255): the test compares in 8-bit fixed point
     uint32_t stencil_ref = 0;        // clamped to [0, 255]
     uint32_t stencil_value_mask = 0xFF;
     uint32_t stencil_write_mask = 0xFF;

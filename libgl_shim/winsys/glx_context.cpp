@@ -297,7 +297,7 @@ void bind_draw_buffer(GlxContext& c) {
     int target = draw_target(c.gl.frag.draw_buffer, *d, both);
     d->select(target);
     if (both && !d->mirror_to_front) d->start_mirror();
-    if (!both) d->mirror_to_front = false;
+    if (!both) d->stop_mirror();
     c.gl.draw_fb = &d->fb;
     c.gl.rasterizer.bind(&d->fb);
 }

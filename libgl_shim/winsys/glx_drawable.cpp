@@ -15,6 +15,7 @@ GlxDrawable::~GlxDrawable() = default;
 
 void GlxDrawable::select(int buffer) {
     if (buffer == held) return;
+    stop_mirror();  // the second target names a slot that is about to change
     if (buffer == kBack) ensure_back();
     const size_t n = size_t(width) * size_t(height);
     if (buffer == kNoColor && stored[kNoColor].size() != n) stored[kNoColor].assign(n, 0u);
@@ -44,27 +45,23 @@ void GlxDrawable::resize(int w, int h) {
         if (needed) stored[b].assign(n, 0u);
         else stored[b].clear();
     }
-    if (mirror_to_front) mirror_base.assign(n, 0u);
     read_view_buffer = -1;
 }
 
+// GL_FRONT_AND_BACK: the back buffer is held and the front one is the
+// framebuffer's second colour target; every fragment is blended into and
+// written to both, each against its own destination (4.2.1).
 void GlxDrawable::start_mirror() {
     mirror_to_front = held == kBack;
-    if (mirror_to_front) mirror_base = fb.color;
+    fb.color2 = mirror_to_front ? &stored[kFront] : nullptr;
 }
 
-void GlxDrawable::sync_mirror() {
-    if (!mirror_to_front || held != kBack) return;
-    std::vector<uint32_t>& front = stored[kFront];
-    const std::vector<uint32_t>& back = fb.color;
-    if (front.size() != back.size() || mirror_base.size() != back.size()) return;
-    for (size_t i = 0; i < back.size(); ++i) {
-        if (back[i] != mirror_base[i]) {
-            front[i] = back[i];
-            mirror_base[i] = back[i];
-        }
-    }
+void GlxDrawable::stop_mirror() {
+    mirror_to_front = false;
+    fb.color2 = nullptr;
 }
+
+void GlxDrawable::sync_mirror() {}
 
 void GlxDrawable::swap_buffers_copy() {
     if (!has_back) return;

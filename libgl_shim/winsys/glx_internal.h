@@ -131,11 +131,9 @@ struct GlxDrawable {
     Framebuffer fb;
     std::vector<uint32_t> stored[3];
     int held = kFront;
-    // GL_FRONT_AND_BACK: the back buffer is drawn; at each sync point the
-    // pixels that changed since the last one (against mirror_base) are copied
-    // to the front buffer.
+    // GL_FRONT_AND_BACK: the back buffer is held and fb.color2 is the front
+    // buffer, so every fragment reaches both (see start_mirror).
     bool mirror_to_front = false;
-    std::vector<uint32_t> mirror_base;
 
     Framebuffer read_view;  // the colour of a non-held buffer while it is read
     int read_view_buffer = -1;
@@ -157,8 +155,9 @@ struct GlxDrawable {
     void select(int buffer);  // make `buffer` the one fb holds (callers flush the rasterizer first)
     void ensure_back();       // allocate a back buffer (a double-buffered context bound it)
     void resize(int w, int h);  // every buffer reallocated (contents undefined: cleared)
-    void start_mirror();      // GL_FRONT_AND_BACK begins (back is held)
-    void sync_mirror();       // GL_FRONT_AND_BACK: the front gets what was drawn since the last sync
+    void start_mirror();      // GL_FRONT_AND_BACK begins (back is held): fb.color2 = the front buffer
+    void stop_mirror();       // fb.color2 = null
+    void sync_mirror();       // nothing left to do: both buffers are drawn directly
     void swap_buffers_copy();  // front := back (the back buffer keeps its contents)
     // Front buffer -> X drawable, then one round trip (which also completes an
     // XShmPutImage); for windows it reads the current size into server_w/h.

@@ -798,3 +798,43 @@ TEST(RasterStats, CountsAndPaths) {
     EXPECT_EQ(r.stats().fragments_tested, 0u);
     EXPECT_TRUE(r.path_counts().empty());
 }
+
+// 4.2.1 GL_FRONT_AND_BACK: one primitive blended into two colour buffers,
+// each against its own destination; depth written once.
+TEST(RasterFragment, TwoColourBuffersBlendAgainstTheirOwnDestination) {
+    Framebuffer fb;
+    fb.resize(16, 16);
+    std::vector<uint32_t> front(16 * 16, 0xFF0000FFu);  // opaque red
+    std::fill(fb.color.begin(), fb.color.end(), 0xFFFF0000u);  // back: opaque blue
+    fb.color2 = &front;
+    for (bool fused_key : {true, false}) {
+        Rasterizer r(1);
+        r.bind(&fb);
+        // The standard blend (a fused key), then separate alpha factors (composed).
+        auto standard = [](DrawState& s) {
+            s.blend = true;
+            s.blend_src_rgb = s.blend_src_alpha = glshim::fragment::BlendFactor::SrcAlpha;
+            s.blend_dst_rgb = s.blend_dst_alpha = glshim::fragment::BlendFactor::OneMinusSrcAlpha;
+        };
+        auto separate = [](DrawState& s) {
+            s.blend = true;
+            s.blend_src_rgb = s.blend_src_alpha = glshim::fragment::BlendFactor::SrcAlpha;
+            s.blend_dst_rgb = glshim::fragment::BlendFactor::OneMinusSrcAlpha;
+            s.blend_dst_alpha = glshim::fragment::BlendFactor::One;
+        };
+        r.set_state(fused_key ? state(standard) : state(separate));
+        fullscreen_quad(r, 16, 16, 0.5f, 0, 1, 0, 0.5f);  // green at alpha 1/2
+        r.flush();
+        // back: 0.5 green + 0.5 blue; front: 0.5 green + 0.5 red (each its own destination).
+        const uint32_t b = px(fb, 5, 5), f = front[5 * 16 + 5];
+        EXPECT_EQ(b & 0xFFu, 0u);
+        EXPECT_NEAR(double((b >> 8) & 0xFF), 127.5, 0.6);
+        EXPECT_NEAR(double((b >> 16) & 0xFF), 127.5, 0.6);
+        EXPECT_NEAR(double(f & 0xFF), 127.5, 0.6);
+        EXPECT_NEAR(double((f >> 8) & 0xFF), 127.5, 0.6);
+        EXPECT_EQ((f >> 16) & 0xFFu, 0u);
+        // reset for the second key
+        std::fill(fb.color.begin(), fb.color.end(), 0xFFFF0000u);
+        std::fill(front.begin(), front.end(), 0xFF0000FFu);
+    }
+}

@@ -80,7 +80,8 @@ if(TARGET glshim_core)
     unit/test_lighting.cpp
     unit/test_lighting_api.cpp
     unit/test_lighting_render.cpp
-    unit/test_phong_reference.cpp)
+    unit/test_phong_reference.cpp
+    unit/test_fragment_dirty.cpp)
   target_link_libraries(glshim_unit_lighting PRIVATE glshim_core GTest::gtest GTest::gtest_main Threads::Threads
     ${CMAKE_DL_LIBS})
   set(_glshim_lighting_areas
@@ -88,7 +89,8 @@ if(TARGET glshim_core)
     "lighting_paths:Lighting.PathChoice*:Lighting.Keys*:Lighting.Stats*"
     "lighting_errors:Lighting.*Errors:Lighting.*Queries*:Lighting.PositionAndSpot*"
     "lighting_render:LitRender.*"
-    "phong_reference:PhongReference.*")
+    "phong_reference:PhongReference.*"
+    "fragment_dirty:FragmentDirty.*")
   foreach(_area IN LISTS _glshim_lighting_areas)
     string(FIND "${_area}" ":" _colon)
     string(SUBSTRING "${_area}" 0 ${_colon} _name)
@@ -241,16 +243,22 @@ endif()
 # Label: unit.
 if(TARGET glshim_core)
   find_package(GTest REQUIRED)
-  add_executable(glshim_unit_raster unit/test_raster.cpp unit/test_raster_aa.cpp)
+  add_executable(glshim_unit_raster unit/test_raster.cpp unit/test_raster_aa.cpp unit/test_fragment_stages.cpp)
   target_link_libraries(glshim_unit_raster PRIVATE glshim_core GTest::gtest GTest::gtest_main Threads::Threads
     ${CMAKE_DL_LIBS})
   # test_raster_aa.cpp: antialiasing coverage (3.3.2, 3.4.3, 3.5.3), line
   # stipple (3.4.2), per-vertex point sizes; its own area.
   set(_glshim_raster_aa_filter "RasterAACoverage.*:RasterAAThreads.*:RasterStipple.*:RasterPointSize.*")
-  add_test(NAME unit.raster COMMAND glshim_unit_raster --gtest_filter=-${_glshim_raster_aa_filter})
+  add_test(NAME unit.raster COMMAND glshim_unit_raster --gtest_filter=-${_glshim_raster_aa_filter}:FragmentStages.*)
   set_tests_properties(unit.raster PROPERTIES LABELS unit TIMEOUT 300)
   add_test(NAME unit.raster_aa COMMAND glshim_unit_raster --gtest_filter=${_glshim_raster_aa_filter})
   set_tests_properties(unit.raster_aa PROPERTIES LABELS unit TIMEOUT 300)
+  # test_fragment_stages.cpp: the stages against hand-computed values (issue 9).
+  foreach(_isa scalar sse2 avx2)
+    add_test(NAME unit.fragment_stages_${_isa} COMMAND glshim_unit_raster --gtest_filter=FragmentStages.*)
+    set_tests_properties(unit.fragment_stages_${_isa} PROPERTIES LABELS unit TIMEOUT 300
+      ENVIRONMENT "GLSHIM_SIMD=${_isa}")
+  endforeach()
 endif()
 # ---------------------------------------------------------------------------
 

@@ -187,17 +187,6 @@ inline bool compare(uint32_t a, uint32_t b) {
     else return true;
 }
 
-template <CompareFunc F>
-inline bool comparef(float a, float b) {
-    if constexpr (F == CompareFunc::Never) return false;
-    else if constexpr (F == CompareFunc::Less) return a < b;
-    else if constexpr (F == CompareFunc::Equal) return a == b;
-    else if constexpr (F == CompareFunc::Lequal) return a <= b;
-    else if constexpr (F == CompareFunc::Greater) return a > b;
-    else if constexpr (F == CompareFunc::Notequal) return a != b;
-    else if constexpr (F == CompareFunc::Gequal) return a >= b;
-    else return true;
-}
 
 // e^x for x <= 0 (fog factors): 2^(x log2 e) as 2^n * p(r), |r| <= 1/2, with
 // a degree-6 polynomial for 2^r (relative error < 2e-7); only float adds,
@@ -595,7 +584,6 @@ void stage_write(const Prim& p, const Target& t, FragBlock& b) {
     store_block(t.color, t.width, b, w, b.mask);
 }
 
-// Depth/stencil tests without colour writes keep the mask as it is: nothing to do.
 
 
 // ------------------------------------------------------------------ fused routines

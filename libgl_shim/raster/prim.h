@@ -118,8 +118,6 @@ struct Prim {
     // Perspective-correct barycentrics: p1 = q1 / s, p2 = q2 / s (3.5.1,
     // equation 3.4). With perspective off: s = 1, q1, q2 the screen-space ones.
     Plane s, q1, q2;
-    uint32_t flat_rgba = 0;          // flat shading: the provoking vertex's colour
-    uint32_t color_write_mask = ~0u; // from DrawState::color_mask
     union {
         EdgeFunction edge[3];
         LineCoverage line;

@@ -273,7 +273,6 @@ void RasterizerImpl::validate_context() {
     ctx_.nvar = extra ? std::clamp(s.num_varyings, 4, kMaxVaryings) : 4;
     ctx_.flat = s.flat;
     ctx_.perspective = s.perspective;
-    ctx_.color_write_mask = fragment::color_write_bits(s.color_mask);
     const float ps = std::isfinite(s.point_size) ? std::clamp(s.point_size, 1.0f, 1024.0f) : 1.0f;
     const float lw = std::isfinite(s.line_width) ? std::clamp(s.line_width, 1.0f, 1024.0f) : 1.0f;
     ctx_.point_size = std::max(1, int(std::floor(ps + 0.5f)));  // 3.3: rounded

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "fragment/fragment_ops.h"
 #include "raster/fixed.h"
 #include "raster/smooth.h"
 
@@ -71,7 +70,6 @@ void set_interpolation(const SetupContext& sc, const PlaneD& l1, const PlaneD& l
         var[n + i] = v1->var[i] - v0->var[i];
         var[2 * n + i] = v2 ? v2->var[i] - v0->var[i] : 0.0f;
     }
-    const float* colour = flat_color ? flat_color : v0->var;
     if (flat_color) {
         // 2.14.7: a flat primitive takes the provoking vertex's colour.
         for (int i = 0; i < 4; ++i) {
@@ -80,7 +78,6 @@ void set_interpolation(const SetupContext& sc, const PlaneD& l1, const PlaneD& l
             var[2 * n + i] = 0.0f;
         }
     }
-    p.flat_rgba = fragment::pack_rgba(colour);
 }
 
 // anchor: the pixel the interpolation planes are expressed from (a function
@@ -93,7 +90,6 @@ void set_common(const SetupContext& sc, PrimKind kind, const PixelRect& box, int
     p.box = box;
     p.ox = ax;
     p.oy = ay;
-    p.color_write_mask = sc.color_write_mask;
     p.small_edges = true;
 }
 

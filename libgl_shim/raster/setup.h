@@ -16,7 +16,6 @@ struct SetupContext {
     int nvar = 4;              // varyings carried per primitive
     bool flat = false;
     bool perspective = true;
-    uint32_t color_write_mask = ~0u;
     int point_size = 1;        // rounded (3.3)
     int line_width = 1;        // rounded (3.4.2)
 };

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "fragment/fragment_ops.h"
 #include "raster/raster.h"
 
 namespace glshim::fragment {
@@ -15,12 +16,6 @@ namespace {
 bool stencil_is_noop(const raster::DrawState& s) {
     return s.stencil_func == CompareFunc::Always && s.stencil_fail == StencilOp::Keep &&
            s.stencil_zfail == StencilOp::Keep && s.stencil_zpass == StencilOp::Keep;
-}
-
-// A blend factor that reads the destination colour or alpha.
-bool reads_dst(BlendFactor f) {
-    return f == BlendFactor::DstColor || f == BlendFactor::OneMinusDstColor || f == BlendFactor::DstAlpha ||
-           f == BlendFactor::OneMinusDstAlpha || f == BlendFactor::SrcAlphaSaturate;
 }
 
 float clamp01(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
@@ -118,7 +113,6 @@ FragmentKey fragment_key(const raster::DrawState& s) {
     }
     if (k.fog == FogMode::Off) k.fog_per_vertex = false;
     k.polygon_stipple = s.polygon_stipple;
-    (void)reads_dst;
     return k;
 }
 
@@ -144,10 +138,7 @@ FragmentParams fragment_params(const raster::DrawState& s) {
     p.fog_end = s.fog_end;
     const float range = s.fog_end - s.fog_start;
     p.fog_scale = range != 0.0f ? 1.0f / range : 0.0f;
-    uint32_t bits = 0;
-    for (int c = 0; c < 4; ++c)
-        if (s.color_mask & (1u << c)) bits |= 0xFFu << (8 * c);
-    p.color_write_bits = bits;
+    p.color_write_bits = color_write_bits(s.color_mask);
     std::copy(s.polygon_stipple_pattern, s.polygon_stipple_pattern + 32, p.polygon_stipple);
     p.shade = s.shade;
     p.shade_user = s.shade_user;

@@ -278,6 +278,18 @@ void stage_bary(const Prim& p, const Target&, FragBlock& b) {
     }
 }
 
+// Varying i of an affine primitive (equal w: p1, p2 are linear) as its own
+// plane: value = (a + dy * fy) + dx * fx, two operations a lane instead of
+// four. The fused routines use the same planes, in the same order.
+struct VarPlane {
+    float a, dx, dy;
+};
+inline VarPlane affine_plane(const Prim& p, int i) {
+    const int n = p.nvar;
+    const float v0 = p.var[i], d1 = p.var[n + i], d2 = p.var[2 * n + i];
+    return {(v0 + p.q1.a * d1) + p.q2.a * d2, p.q1.dx * d1 + p.q2.dx * d2, p.q1.dy * d1 + p.q2.dy * d2};
+}
+
 inline void interp(const Prim& p, const FragBlock& b, int i, float* out) {
     const int n = p.nvar;
     const float v0 = p.var[i], d1 = p.var[n + i], d2 = p.var[2 * n + i];
@@ -294,6 +306,15 @@ void stage_color_flat(const Prim& p, const Target&, FragBlock& b) {
 
 // Interpolated colour (and the other varyings the later stages read).
 void stage_color_smooth(const Prim& p, const Target&, FragBlock& b) {
+    if (p.affine) {
+        const LaneXY xy(p, b);
+        for (int c = 0; c < 4; ++c) {
+            const VarPlane pl = affine_plane(p, c);
+            float* out = b.color[c];
+            for (int l = b.l0; l < b.l1; ++l) out[l] = (pl.a + pl.dy * xy.fy[l]) + pl.dx * xy.fx[l];
+        }
+        return;
+    }
     for (int c = 0; c < 4; ++c) interp(p, b, c, b.color[c]);
 }
 
@@ -607,10 +628,12 @@ void fused_fill(const Prim& p, const Target& t, FragBlock& b, raster::FragTally&
     const float sa = p.s.a, sdx = p.s.dx, sdy = p.s.dy;
     const float q1a = p.q1.a, q1dx = p.q1.dx, q1dy = p.q1.dy, q2a = p.q2.a, q2dx = p.q2.dx, q2dy = p.q2.dy;
     float cv0[4], cd1[4], cd2[4];
+    VarPlane cpl[4];
     for (int c = 0; c < 4; ++c) {
         cv0[c] = p.var[c];
         cd1[c] = p.var[n + c];
         cd2[c] = p.var[2 * n + c];
+        cpl[c] = affine_plane(p, c);
     }
     const float fv0 = p.var[fog_at], fd1 = p.var[n + fog_at], fd2 = p.var[2 * n + fog_at];
     const float fog_e = p.params->fog_end, fog_sc = p.params->fog_scale;
@@ -652,7 +675,7 @@ void fused_fill(const Prim& p, const Target& t, FragBlock& b, raster::FragTally&
         }
         v8f col[4];
         v8f p1 = {}, p2 = {};
-        if constexpr (Smooth || Fog) {
+        if (Fog || (Smooth && persp)) {
             const float sr = sa + sdy * fy, q1r = q1a + q1dy * fy, q2r = q2a + q2dy * fy;
             if (persp) {
                 const v8f inv = splat(1.0f) / (splat(sr) + splat(sdx) * fx);
@@ -664,8 +687,12 @@ void fused_fill(const Prim& p, const Target& t, FragBlock& b, raster::FragTally&
             }
         }
         for (int c = 0; c < 4; ++c) {
-            if constexpr (Smooth) col[c] = (splat(cv0[c]) + p1 * cd1[c]) + p2 * cd2[c];
-            else col[c] = splat(cv0[c]);
+            if constexpr (Smooth) {
+                if (persp) col[c] = (splat(cv0[c]) + p1 * cd1[c]) + p2 * cd2[c];
+                else col[c] = splat(cpl[c].a + cpl[c].dy * fy) + splat(cpl[c].dx) * fx;
+            } else {
+                col[c] = splat(cv0[c]);
+            }
         }
         if constexpr (Fog) {
             const v8f f = clamp01v((splat(fog_e) - ((splat(fv0) + p1 * fd1) + p2 * fd2)) * fog_sc);

@@ -380,9 +380,29 @@ void stage_coverage(const Prim& p, const Target&, FragBlock& b) {
 template <CompareFunc F>
 void stage_alpha(const Prim& p, const Target&, FragBlock& b) {
     const uint32_t ref = p.params->alpha_ref8;
+#ifdef GLSHIM_ISA_SCALAR
     alignas(32) uint8_t pass[L] = {};
     for (int l = b.l0; l < b.l1; ++l) pass[l] = compare<F>(to_unorm8(b.color[3][l]), ref) ? 1 : 0;
     b.mask &= bits_of(pass);
+#else
+    // Row by row: both sides are in [0, 255], so the signed comparisons are the unsigned ones.
+    uint64_t keep = 0;
+    const v8i r = v8i{} + int32_t(ref);
+    for (int row = b.l0 >> 3; row < (b.l1 >> 3); ++row) {
+        const v8i a = (v8i)to_unorm8v(load8f(b.color[3] + 8 * row));
+        v8i m;
+        if constexpr (F == CompareFunc::Never) m = v8i{};
+        else if constexpr (F == CompareFunc::Less) m = (v8i)(a < r);
+        else if constexpr (F == CompareFunc::Equal) m = (v8i)(a == r);
+        else if constexpr (F == CompareFunc::Lequal) m = (v8i)(a <= r);
+        else if constexpr (F == CompareFunc::Greater) m = (v8i)(a > r);
+        else if constexpr (F == CompareFunc::Notequal) m = (v8i)(a != r);
+        else if constexpr (F == CompareFunc::Gequal) m = (v8i)(a >= r);
+        else m = v8i{} - 1;
+        keep |= uint64_t(bits8(m)) << (8 * row);
+    }
+    b.mask &= keep;
+#endif
 }
 
 // 4.1.5 + 4.1.6: stencil test, depth test, then the stencil op of each
@@ -406,6 +426,67 @@ void stage_stencil_depth(const Prim& p, const Target& t, FragBlock& b) {
             }
         }
     } else {
+#ifndef GLSHIM_ISA_SCALAR
+        // The same rules row by row on eight lanes (values are 8-bit: the
+        // signed comparisons are the unsigned ones).
+        const FragmentKey& k = p.routine->key;
+        const FragmentParams& fp = *p.params;
+        const int32_t ref = int32_t(fp.stencil_ref), vm = int32_t(fp.stencil_value_mask);
+        const int32_t wm = int32_t(fp.stencil_write_mask);
+        const v8i rmv = v8i{} + (ref & vm), refv = v8i{} + ref, lane_bit = v8i{1, 2, 4, 8, 16, 32, 64, 128};
+        alignas(32) uint32_t w[L];
+        uint64_t pass_all = 0;
+        for (int row = b.l0 >> 3; row < (b.l1 >> 3); ++row) {
+            v8i dd;
+            std::memcpy(&dd, b.dst_depth + 8 * row, sizeof(dd));
+            v8i zin;
+            std::memcpy(&zin, b.z + 8 * row, sizeof(zin));
+            const v8i sv = (v8i)((v8u)dd >> kStencilShift);
+            const v8i sm = sv & vm;
+            v8i sp;
+            switch (k.stencil_func) {
+            case CompareFunc::Never: sp = v8i{}; break;
+            case CompareFunc::Less: sp = (v8i)(rmv < sm); break;
+            case CompareFunc::Equal: sp = (v8i)(rmv == sm); break;
+            case CompareFunc::Lequal: sp = (v8i)(rmv <= sm); break;
+            case CompareFunc::Greater: sp = (v8i)(rmv > sm); break;
+            case CompareFunc::Notequal: sp = (v8i)(rmv != sm); break;
+            case CompareFunc::Gequal: sp = (v8i)(rmv >= sm); break;
+            default: sp = v8i{} - 1; break;
+            }
+            const v8i inm = (v8i)(((v8i{} + int32_t((in >> (8 * row)) & 0xFFu)) & lane_bit) != 0);
+            const v8i zpm = (v8i)(((v8i{} + int32_t((zp >> (8 * row)) & 0xFFu)) & lane_bit) != 0);
+            const v8i fail = inm & ~sp, zfail = inm & sp & ~zpm, pass = inm & sp & zpm;
+            v8i ns = sv;
+            const struct {
+                v8i lanes;
+                StencilOp op;
+            } outcomes[3] = {{fail, k.stencil_fail}, {zfail, k.stencil_zfail}, {pass, k.stencil_zpass}};
+            for (const auto& o : outcomes) {
+                if (o.op == StencilOp::Keep) continue;
+                v8i v;
+                switch (o.op) {
+                case StencilOp::Zero: v = v8i{}; break;
+                case StencilOp::Replace: v = refv; break;
+                case StencilOp::Incr: v = sv < 255 ? sv + 1 : v8i{} + 255; break;
+                case StencilOp::Decr: v = sv > 0 ? sv - 1 : v8i{}; break;
+                case StencilOp::Invert: v = ~sv & 0xFF; break;
+                case StencilOp::IncrWrap: v = (sv + 1) & 0xFF; break;
+                case StencilOp::DecrWrap: v = (sv - 1) & 0xFF; break;
+                default: v = sv; break;
+                }
+                const v8i nv = (sv & ~wm) | (v & wm);
+                ns = (o.lanes & nv) | (~o.lanes & ns);
+            }
+            const v8i old_z = dd & int32_t(kDepthMax);
+            const v8i z = ZW ? ((pass & zin) | (~pass & old_z)) : old_z;
+            const v8i word = (ns << kStencilShift) | z;
+            std::memcpy(w + 8 * row, &word, sizeof(word));
+            pass_all |= uint64_t(bits8(pass)) << (8 * row);
+        }
+        store_block(t.depth, t.width, b, w, in);
+        b.mask = pass_all;
+#else
         const FragmentKey& k = p.routine->key;
         const FragmentParams& fp = *p.params;
         const uint32_t ref = fp.stencil_ref, vm = fp.stencil_value_mask, wm = fp.stencil_write_mask;
@@ -460,6 +541,7 @@ void stage_stencil_depth(const Prim& p, const Target& t, FragBlock& b) {
         }
         store_block(t.depth, t.width, b, w, in);
         b.mask = pass;
+#endif
     }
 }
 

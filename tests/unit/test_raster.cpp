@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fragment/block.h"
+#include "fragment/routine.h"
 #include "raster/raster.h"
 
 using glshim::Framebuffer;
@@ -792,7 +793,10 @@ TEST(RasterStats, CountsAndPaths) {
     const auto paths = r.path_counts();
     ASSERT_EQ(paths.size(), 3u);
     // The key in words, then the stages of its routine.
-    EXPECT_EQ(paths[0].first, "triangle smooth, depth<=, write [fused: z depth bary smooth write]");
+    // (The scalar reference build has no fused routines.)
+    const bool fused = glshim::fragment::active_isa() != glshim::fragment::Isa::Scalar && glshim::fragment::fused_allowed();
+    EXPECT_EQ(paths[0].first, std::string("triangle smooth, depth<=, write [") + (fused ? "fused: " : "") +
+                                  "z depth bary smooth write]");
     EXPECT_EQ(paths[0].second, 256u);
     r.reset_stats();
     EXPECT_EQ(r.stats().fragments_tested, 0u);

@@ -673,8 +673,7 @@ void stage_write(const Prim& p, const Target& t, FragBlock& b) {
     pack_colors(b, w);
     constexpr bool needs_dst = Logic || M == MaskClass::Partial;
     if constexpr (needs_dst) {
-        if (!Logic || M != MaskClass::Partial) load_block(t.color, t.width, b, b.dst_color);
-        // (blending loaded dst_color already when it ran; loading again is harmless)
+        load_block(t.color, t.width, b, b.dst_color);
         if constexpr (Logic) {
             const uint8_t op = p.routine->key.logic_op;
             for (int l = b.l0; l < b.l1; ++l) w[l] = logic(op, w[l], b.dst_color[l]);

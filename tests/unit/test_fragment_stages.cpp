@@ -249,6 +249,16 @@ TEST(FragmentStages, LogicOpsOnTheWords) {
         }, c);
         EXPECT_EQ(sc.color(), expect[op]) << "op " << op;
     }
+    // With a partial colour mask the op's result lands in the written channels
+    // only (a destination the earlier draws did not leave in any buffer).
+    const uint32_t d2 = rgba(1, 2, 3, 4);
+    Scene sc(d2);
+    sc.draw([&](DrawState& st) {
+        st.logic_op_enabled = true;
+        st.logic_op = 6;  // XOR
+        st.color_mask = 0x5;  // red and blue
+    }, c);
+    EXPECT_EQ(sc.color(), (((s ^ d2) & 0x00FF00FFu) | (d2 & 0xFF00FF00u)));
 }
 
 }  // namespace

@@ -146,7 +146,8 @@ void emit_block(const Prim& p, const Target& t, int bx, int by, uint64_t mask, c
     blk.ncols = std::min(8, t.width - bx);
     blk.mask = mask;
     for (int k = 0; k < fragment::kLanes; ++k) blk.coverage[k] = cov[k];
-    p.routine->entry(p, t, blk, tally);
+    // (coverage keys are never fused; two colour targets take the composed stages anyway)
+    (t.color2 ? &fragment::run_stages : p.routine->entry)(p, t, blk, tally);
 }
 
 }  // namespace

@@ -13,11 +13,11 @@
 namespace glshim::gl {
 namespace {
 
-// kDirtyRaster as well as the fine-grained bits, until validation reads only
-// the fine-grained ones (state/validate.cpp rebuilds the draw state on it).
-constexpr uint32_t kFragmentDirty = kDirtyFragment | kDirtyRaster;
-constexpr uint32_t kFogDirty = kDirtyFog | kDirtyRaster;
-constexpr uint32_t kPolygonDirty = kDirtyPolygon | kDirtyRaster;
+// The fine-grained groups (state/validate.cpp: kInvalidates rebuilds the draw
+// state, and only it, on each).
+constexpr uint32_t kFragmentDirty = kDirtyFragment;
+constexpr uint32_t kFogDirty = kDirtyFog;
+constexpr uint32_t kPolygonDirty = kDirtyPolygon;
 
 // 4.1.4 / 4.1.5: the eight comparison functions, GL_NEVER .. GL_ALWAYS.
 bool valid_compare_func(GLenum f) { return f >= GL_NEVER && f <= GL_ALWAYS; }

@@ -200,7 +200,7 @@ void GLAPIENTRY glViewport(GLint x, GLint y, GLsizei w, GLsizei h) {
     ctx->viewport.y = y;
     ctx->viewport.width = w > kMaxViewportDim ? kMaxViewportDim : w;
     ctx->viewport.height = h > kMaxViewportDim ? kMaxViewportDim : h;
-    ctx->dirty |= kDirtyTransform | kDirtyRaster;
+    ctx->dirty |= kDirtyTransform;  // the viewport mapping is part of the matrices (validate.cpp)
 }
 
 void GLAPIENTRY glDepthRange(GLclampd n, GLclampd f) {

@@ -99,7 +99,7 @@ void GLAPIENTRY glPointSize(GLfloat size) {
         return;
     }
     ctx->rast.point_size = size;
-    ctx->dirty |= kDirtyRaster;
+    ctx->dirty |= kDirtyPoint;
 }
 
 void GLAPIENTRY glLineWidth(GLfloat width) {
@@ -109,14 +109,14 @@ void GLAPIENTRY glLineWidth(GLfloat width) {
         return;
     }
     ctx->rast.line_width = width;
-    ctx->dirty |= kDirtyRaster;
+    ctx->dirty |= kDirtyLine;
 }
 
 void GLAPIENTRY glLineStipple(GLint factor, GLushort pattern) {
     GLSHIM_OUTSIDE_BEGIN_END()
     ctx->rast.line_stipple_factor = std::clamp(factor, 1, 256);
     ctx->rast.line_stipple_pattern = pattern;
-    ctx->dirty |= kDirtyLine | kDirtyRaster;
+    ctx->dirty |= kDirtyLine;
 }
 
 void GLAPIENTRY glDepthFunc(GLenum func) {
@@ -126,13 +126,13 @@ void GLAPIENTRY glDepthFunc(GLenum func) {
         return;
     }
     ctx->frag.depth_func = func;
-    ctx->dirty |= kDirtyRaster | kDirtyFragment;
+    ctx->dirty |= kDirtyFragment;
 }
 
 void GLAPIENTRY glDepthMask(GLboolean flag) {
     GLSHIM_OUTSIDE_BEGIN_END()
     ctx->frag.depth_mask = flag != GL_FALSE;
-    ctx->dirty |= kDirtyRaster | kDirtyFragment;
+    ctx->dirty |= kDirtyFragment;
 }
 
 void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
@@ -141,7 +141,7 @@ void GLAPIENTRY glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) 
     ctx->frag.color_mask[1] = g != GL_FALSE;
     ctx->frag.color_mask[2] = b != GL_FALSE;
     ctx->frag.color_mask[3] = a != GL_FALSE;
-    ctx->dirty |= kDirtyRaster | kDirtyFragment;
+    ctx->dirty |= kDirtyFragment;
 }
 
 void GLAPIENTRY glClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
@@ -164,7 +164,7 @@ void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei w, GLsizei h) {
     ctx->frag.scissor_y = y;
     ctx->frag.scissor_w = w;
     ctx->frag.scissor_h = h;
-    ctx->dirty |= kDirtyRaster | kDirtyFragment;
+    ctx->dirty |= kDirtyFragment;
 }
 
 // 2.12: the plane is transformed to eye coordinates by the inverse of the

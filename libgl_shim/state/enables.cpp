@@ -62,17 +62,16 @@ uint32_t enable_dirty_bits(GLenum cap) {
     switch (cap) {
         case GL_LIGHTING: case GL_COLOR_MATERIAL: case GL_NORMALIZE: case GL_RESCALE_NORMAL:
             return kDirtyLighting | kDirtyTransform;
-        // The fine-grained groups, with kDirtyRaster while validation still
-        // rebuilds the draw state on it (state/validate.cpp).
+        // The fine-grained groups (state/validate.cpp: kInvalidates).
         case GL_ALPHA_TEST: case GL_STENCIL_TEST: case GL_BLEND: case GL_COLOR_LOGIC_OP: case GL_INDEX_LOGIC_OP:
         case GL_DEPTH_TEST: case GL_SCISSOR_TEST: case GL_DITHER:
-            return kDirtyFragment | kDirtyRaster;  // 4.1
-        case GL_FOG: return kDirtyFog | kDirtyRaster;  // 3.10
+            return kDirtyFragment;  // 4.1
+        case GL_FOG: return kDirtyFog;  // 3.10
         // 3.9: whether the vertex stage carries secondary colours depends on it too.
-        case GL_COLOR_SUM: return kDirtyFog | kDirtyLighting | kDirtyRaster;
-        case GL_POINT_SMOOTH: return kDirtyPoint | kDirtyRaster;
-        case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: return kDirtyLine | kDirtyRaster;
-        case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE: return kDirtyPolygon | kDirtyRaster;
+        case GL_COLOR_SUM: return kDirtyFog | kDirtyLighting;
+        case GL_POINT_SMOOTH: return kDirtyPoint;
+        case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: return kDirtyLine;
+        case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE: return kDirtyPolygon;
         default: return kDirtyRaster;
     }
 }

@@ -130,7 +130,7 @@ struct FragmentParams {
 // primary RGBA colour; the others follow in this order when present.
 struct VaryingLayout {
     int8_t secondary = -1;  // 4 floats: secondary RGB (+ unused A), 3.9
-    int8_t fog = -1;        // 1 float: fog coordinate c (>= 0) or, per vertex, the fog factor f
+    int8_t fog = -1;        // 1 float: fog coordinate c (|z_eye| or glFogCoord) or, per vertex, the fog factor f
     int8_t normal = -1;     // 3 floats: eye-space normal (GL_PHONG_WIN)
     int8_t eye = -1;        // 3 floats: eye-space position (GL_PHONG_WIN)
     int8_t count = 4;       // varyings in use

@@ -42,6 +42,28 @@ TEST_F(FragmentDirty, TranslateAndColourRebuildNothingOnTheFragmentSide) {
     EXPECT_NE(ctx().derived.draw_state[0].get(), before);
 }
 
+TEST_F(FragmentDirty, FragmentStateChangesLeaveTheLightingChoiceAlone) {
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    tri();
+    const auto* snapshot = ctx().derived.lighting.snapshot.get();
+    ASSERT_NE(snapshot, nullptr);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glEnable(GL_BLEND);
+    glAlphaFunc(GL_GREATER, 0.5f);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    glFogf(GL_FOG_DENSITY, 0.5f);
+    glEnable(GL_FOG);
+    glPointSize(3.0f);
+    glLineWidth(2.0f);
+    glViewport(0, 0, W / 2, H / 2);
+    tri();
+    EXPECT_EQ(ctx().derived.lighting.snapshot.get(), snapshot);
+    glLightf(GL_LIGHT0, GL_SPOT_CUTOFF, 45.0f);  // a lighting change rebuilds it
+    tri();
+    EXPECT_NE(ctx().derived.lighting.snapshot.get(), snapshot);
+}
+
 TEST_F(FragmentDirty, EqualKeysShareOneRoutineAndUnusedStagesChangeNothing) {
     glshim::raster::DrawState a, b;
     a.depth_test = b.depth_test = true;

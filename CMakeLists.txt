@@ -13,6 +13,8 @@ add_compile_options(-Wall -Wextra)
 # on one path than on another (scalar, SSE2, AVX2 builds of the same stage).
 add_compile_options(-ffp-contract=off)
 
+include(${CMAKE_SOURCE_DIR}/cmake/sanitize.cmake)  # GLSHIM_SANITIZE, label sanitize
+
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/archive)

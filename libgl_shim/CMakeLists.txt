@@ -42,10 +42,16 @@ set_target_properties(GL PROPERTIES
   VERSION 1.0.0
   SOVERSION 1
   LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/libGL.map)
-target_link_options(GL PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libGL.map
-  -Wl,--no-undefined -static-libstdc++ -static-libgcc)
+target_link_options(GL PRIVATE -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/libGL.map -Wl,--no-undefined)
+# A private libstdc++ keeps programs with another C++ runtime safe. Not in a
+# sanitizer build: there operator new / delete must be the sanitizer's (a
+# static copy would hide allocations from AddressSanitizer's checks).
+if(NOT GLSHIM_SANITIZE)
+  target_link_options(GL PRIVATE -static-libstdc++ -static-libgcc)
+endif()
 target_link_libraries(GL PRIVATE Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(GL INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(glshim_sanitize_targets GL)  # cmake/sanitize.cmake
 
 # GLX (winsys/glx_*.cpp) is written over Xlib and MIT-SHM (libXext).
 find_package(X11 REQUIRED)

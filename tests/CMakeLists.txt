@@ -326,5 +326,24 @@ if(TARGET GL)
   set_tests_properties(hardcases PROPERTIES LABELS hardcases TIMEOUT 300)
 endif()
 # ---------------------------------------------------------------------------
+# ---------------------------------------------------------------------------
+# Texture memory owned safely (issue 10 point 6, test_texture_lifetime.cpp):
+# a texture deleted in one context of a share group while bound and drawn in
+# another (also from another thread), levels re-specified while earlier draws
+# of the frame are rasterized by the worker threads (glTexImage2D,
+# glTexSubImage2D, glCopyTexSubImage2D, glTexParameter, glDeleteTextures,
+# GL_GENERATE_MIPMAP), and images larger than memory allows (a forked child
+# under an address-space limit: GL_OUT_OF_MEMORY, the old image kept). Public
+# GL / OSMesa API of the shared library. Labels: unit, sanitize.
+if(TARGET GL)
+  find_package(GTest REQUIRED)
+  add_executable(glshim_unit_texture_lifetime unit/test_texture_lifetime.cpp)
+  target_link_libraries(glshim_unit_texture_lifetime PRIVATE GL GTest::gtest GTest::gtest_main Threads::Threads)
+  add_test(NAME unit.texture_lifetime COMMAND glshim_unit_texture_lifetime)
+  set_tests_properties(unit.texture_lifetime PROPERTIES LABELS unit TIMEOUT 300)
+  glshim_sanitize_tests(TARGETS glshim_unit_texture_lifetime TESTS unit.texture_lifetime)
+endif()
+# ---------------------------------------------------------------------------
+
 add_subdirectory(simd)   # GLSHIM_SIMD x GLSHIM_THREADS identical bytes, GLSHIM_STATS routine names (tests/simd/)
 add_subdirectory(trace)  # GLSHIM_TRACE: the trace writer and the demo modes as conformance cases (tests/trace/)

@@ -3,6 +3,7 @@
 // glTexParameter* and 6.1.3 glGetTexParameter*.
 #include <cmath>
 #include <mutex>
+#include <new>
 #include <vector>
 
 #include "api/api_util.h"
@@ -109,8 +110,14 @@ void set_param(Context& ctx, GLenum target, GLenum pname, const double* v, int n
         case GL_GENERATE_MIPMAP: p.generate_mipmap = v[0] != 0.0; break;
         default: return bad_enum();  // GL_TEXTURE_RESIDENT is a query only
     }
+    const Params old = obj->params;
     obj->params = p;
-    texture::publish(*obj);
+    try {
+        texture::publish(*obj);
+    } catch (const std::bad_alloc&) {
+        obj->params = old;  // 2.5: the command has no effect but the error
+        ctx.set_error(GL_OUT_OF_MEMORY);
+    }
 }
 
 // 6.1.3 glGetTexParameter: the values of pname; `color` marks the border
@@ -171,12 +178,18 @@ void GLAPIENTRY glGenTextures(GLsizei n, GLuint* textures) {
     if (!textures) return;
     texture::TextureStore& s = *ctx->textures;
     std::lock_guard<std::mutex> lock(s.mutex);
-    for (GLsizei i = 0; i < n; ++i) {
-        // 3.8.12: names not in use; they become textures at the first bind.
-        while (s.next_name == 0 || s.objects.count(s.next_name)) ++s.next_name;
-        textures[i] = s.next_name;
-        s.objects.emplace(s.next_name, nullptr);
-        ++s.next_name;
+    GLsizei made = 0;
+    try {
+        for (; made < n; ++made) {
+            // 3.8.12: names not in use; they become textures at the first bind.
+            while (s.next_name == 0 || s.objects.count(s.next_name)) ++s.next_name;
+            s.objects.emplace(s.next_name, nullptr);
+            textures[made] = s.next_name;
+            ++s.next_name;
+        }
+    } catch (const std::bad_alloc&) {
+        for (GLsizei i = 0; i < made; ++i) s.objects.erase(textures[i]);  // no names generated
+        ctx->set_error(GL_OUT_OF_MEMORY);
     }
 }
 
@@ -193,22 +206,26 @@ void GLAPIENTRY glBindTexture(GLenum target, GLuint name) {
     } else {
         texture::TextureStore& s = *ctx->textures;
         std::lock_guard<std::mutex> lock(s.mutex);
-        TexturePtr& slot = s.objects[name];
-        if (!slot) {
+        auto it = s.objects.find(name);
+        if (it == s.objects.end() || !it->second) {
             // 3.8.12: binding an unused name (generated or not) creates the
             // object with the target's initial state; the target is fixed.
             try {
-                slot = texture::make_object(name, Target(t));
+                obj = texture::make_object(name, Target(t));
+                if (it == s.objects.end())
+                    s.objects.emplace(name, obj);
+                else
+                    it->second = obj;
             } catch (const std::bad_alloc&) {
-                s.objects.erase(name);
-                ctx->set_error(GL_OUT_OF_MEMORY);
+                ctx->set_error(GL_OUT_OF_MEMORY);  // a generated name stays generated
                 return;
             }
-        } else if (int(slot->target) != t) {
+        } else if (int(it->second->target) != t) {
             ctx->set_error(GL_INVALID_OPERATION);  // 3.8.12: bound before to another target
             return;
+        } else {
+            obj = it->second;
         }
-        obj = slot;
     }
     TexturePtr& bound = ctx->tex_units[size_t(ctx->active_texture)].bound[t];
     if (bound != obj) {
@@ -282,8 +299,15 @@ void GLAPIENTRY glPrioritizeTextures(GLsizei n, const GLuint* textures, const GL
         if (textures[i] == 0) continue;  // 3.8.12: 0 and names that are not textures are ignored
         TexturePtr obj = find_object(*ctx, textures[i]);
         if (!obj) continue;
+        const float old = obj->params.priority;
         obj->params.priority = clampf01(priorities[i]);
-        texture::publish(*obj);
+        try {
+            texture::publish(*obj);
+        } catch (const std::bad_alloc&) {
+            obj->params.priority = old;
+            ctx->set_error(GL_OUT_OF_MEMORY);
+            return;
+        }
     }
 }
 

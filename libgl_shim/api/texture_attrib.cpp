@@ -4,6 +4,7 @@
 // parameters of the bound objects, and the active unit; GL_ENABLE_BIT: the
 // per-unit enables only. The texture matrix stacks are not attribute state.
 #include <mutex>
+#include <new>
 
 #include "api/texture_api.h"
 #include "texture/object.h"
@@ -82,8 +83,14 @@ void restore_texture_attrib(Context& ctx, const TextureAttrib& a) {
             dst.bound[t] = obj;
             // The parameters of the object that was bound, if it still is one.
             if (obj == src.obj[t] && !same_params(obj->params, src.params[t])) {
+                const texture::Params now = obj->params;
                 obj->params = src.params[t];
-                texture::publish(*obj);
+                try {
+                    texture::publish(*obj);
+                } catch (const std::bad_alloc&) {
+                    obj->params = now;
+                    ctx.set_error(GL_OUT_OF_MEMORY);
+                }
             }
         }
     }

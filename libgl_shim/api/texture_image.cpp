@@ -7,6 +7,7 @@
 // else still holds the level (copy-on-write), so published images never
 // change. Every error leaves the texture as it was; an allocation failure
 // is GL_OUT_OF_MEMORY.
+#include <atomic>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -142,20 +143,18 @@ void set_proxy_level(Context& ctx, const ImageTarget& it, GLint level, const For
 }
 
 // Installs a new level image, regenerates the mipmaps (GL_GENERATE_MIPMAP,
-// 3.8.8) when it is the base level, publishes. Throws std::bad_alloc before
-// changing anything.
+// 3.8.8) when it is the base level, publishes. On std::bad_alloc (the
+// mipmaps or the new Sampler) the object is left as it was, then it rethrows.
 void install_level(TextureObject& obj, int face, GLint level, ImagePtr im) {
     auto levels = obj.levels[size_t(face)];  // kept to undo on failure
     obj.levels[size_t(face)][size_t(level)] = std::move(im);
-    if (obj.params.generate_mipmap && level == obj.params.base_level) {
-        try {
-            texture::generate_mipmaps(obj, face);
-        } catch (...) {
-            obj.levels[size_t(face)] = levels;
-            throw;
-        }
+    try {
+        if (obj.params.generate_mipmap && level == obj.params.base_level) texture::generate_mipmaps(obj, face);
+        texture::publish(obj);
+    } catch (...) {
+        obj.levels[size_t(face)] = levels;
+        throw;
     }
-    texture::publish(obj);
 }
 
 // 3.8.1: the unpacked pixels (RGBA or depth) of the client image, converted
@@ -255,11 +254,22 @@ const Image* sub_image_level(Context& ctx, int dims, GLenum target, GLint level,
     return im;
 }
 
-// A writable version of a level: the image itself if nothing else holds it,
-// else a copy (copy-on-write; queued draws keep the old texels).
+// A writable version of a level: a copy (copy-on-write; queued draws and
+// Samplers keep the old texels). In place only when nothing else holds the
+// image and it cannot be left half written: with GL_GENERATE_MIPMAP on the
+// base level the mipmaps may still fail to allocate after the write, and
+// GL_OUT_OF_MEMORY must leave the level as it was.
 std::shared_ptr<Image> writable_level(TextureObject& obj, int face, GLint level) {
     const ImagePtr& cur = obj.levels[size_t(face)][size_t(level)];
-    if (cur.use_count() == 1) return std::const_pointer_cast<Image>(cur);
+    const bool regenerates = obj.params.generate_mipmap && level == obj.params.base_level;
+    if (!regenerates && cur.use_count() == 1) {
+        // The last other owner (a raster thread dropping a finished scene's
+        // Sampler) released it with a release decrement that use_count()
+        // reads relaxed: the fence orders its last reads of the texels
+        // before our writes.
+        std::atomic_thread_fence(std::memory_order_acquire);
+        return std::const_pointer_cast<Image>(cur);
+    }
     return std::make_shared<Image>(*cur);
 }
 

@@ -550,6 +550,17 @@ void RasterizerImpl::flush() {
     }
     wait_scene(scenes_[0]);
     wait_scene(scenes_[1]);
+    // Both scenes are done: drop their DrawStates now, not when each is next
+    // opened (a scene is reopened only after the other fills up, which a
+    // program of small frames never does): the Samplers they hold keep
+    // texture images alive, such as those of a deleted texture or a
+    // re-specified level (issue 10 point 6).
+    scenes_[0].reset();
+    scenes_[1].reset();
+    // Likewise the validated state kept beside the current one (two-sided
+    // lighting's other face): revalidated once if it comes back.
+    for (CachedContext& c : cache_)
+        if (c.state != state_) c = CachedContext{};
 }
 
 // ---------------------------------------------------------------------------

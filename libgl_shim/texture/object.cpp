@@ -56,9 +56,10 @@ TextureObject& proxy_object(Context& ctx, Target t) {
 }
 
 void publish(TextureObject& obj) {
-    ++obj.version;
+    // The new snapshot first (it allocates: std::bad_alloc leaves obj as it was).
     std::shared_ptr<const Sampler> s = make_sampler(obj);
-    std::atomic_store(&obj.sampler, s);
+    ++obj.version;
+    std::atomic_store(&obj.sampler, std::move(s));
 }
 
 TexturePtr make_object(GLuint name, Target t) {

@@ -35,7 +35,8 @@ TextureObject& proxy_object(Context& ctx, Target t);
 
 // After any change of obj: a new version and a new Sampler snapshot, published
 // atomically (other contexts of the share group and queued draws hold the
-// old one as long as they need it).
+// old one as long as they need it). Throws std::bad_alloc before changing
+// anything of obj; the caller undoes its change and reports GL_OUT_OF_MEMORY.
 void publish(TextureObject& obj);
 
 // A new texture object of `name` (0: a default texture), target fixed.

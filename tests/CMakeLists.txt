@@ -296,6 +296,8 @@ if(TARGET glshim_core)
     ${CMAKE_DL_LIBS})
   add_test(NAME unit.sampler COMMAND glshim_unit_sampler)
   set_tests_properties(unit.sampler PROPERTIES LABELS unit TIMEOUT 300)
+  # Under the sanitizers too: every sample function's texel addressing.
+  glshim_sanitize_tests(TARGETS glshim_unit_sampler TESTS unit.sampler)
 endif()
 # ---------------------------------------------------------------------------
 
@@ -310,6 +312,8 @@ if(TARGET glshim_core)
     ${CMAKE_DL_LIBS})
   add_test(NAME unit.pixel_unpack COMMAND glshim_unit_pixel --gtest_filter=PixelUnpack.*)
   set_tests_properties(unit.pixel_unpack PROPERTIES LABELS unit TIMEOUT 300)
+  # Under the sanitizers too: the unpacking that texture images go through.
+  glshim_sanitize_tests(TARGETS glshim_unit_pixel TESTS unit.pixel_unpack)
 endif()
 # ---------------------------------------------------------------------------
 

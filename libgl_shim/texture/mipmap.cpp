@@ -39,8 +39,31 @@ Taps taps(int c, int child_full, int parent_inner, int border, bool bordered) {
     return t;
 }
 
+// The parent's format and layout without its texels (copying the whole
+// Image would allocate the parent's texels only to drop them, and the
+// child's vector would keep the parent's capacity: a 4096^2 chain then
+// holds 85 MB instead of 21 MB).
+std::shared_ptr<Image> empty_like(const Image& parent) {
+    auto child = std::make_shared<Image>();
+    child->width = parent.width;
+    child->height = parent.height;
+    child->depth = parent.depth;
+    child->border = parent.border;
+    child->dims = parent.dims;
+    child->internal_format = parent.internal_format;
+    child->base = parent.base;
+    child->red_bits = parent.red_bits;
+    child->green_bits = parent.green_bits;
+    child->blue_bits = parent.blue_bits;
+    child->alpha_bits = parent.alpha_bits;
+    child->luminance_bits = parent.luminance_bits;
+    child->intensity_bits = parent.intensity_bits;
+    child->depth_bits = parent.depth_bits;
+    return child;
+}
+
 std::shared_ptr<Image> reduce(const Image& parent, const FormatInfo& f) {
-    auto child = std::make_shared<Image>(parent);
+    auto child = empty_like(parent);
     const int b = parent.border, dims = parent.dims;
     const int pw = parent.inner_width(), ph = parent.inner_height(), pd = parent.inner_depth();
     const int cw = pw > 1 ? pw / 2 : 1, ch = ph > 1 ? ph / 2 : 1, cd = pd > 1 ? pd / 2 : 1;
@@ -49,8 +72,6 @@ std::shared_ptr<Image> reduce(const Image& parent, const FormatInfo& f) {
     child->depth = dims >= 3 ? cd + 2 * b : 1;
     const size_t n = size_t(child->width) * size_t(child->height) * size_t(child->depth);
     const bool depth = parent.base == BaseFormat::Depth;
-    child->texels.clear();
-    child->depth_texels.clear();
     if (depth)
         child->depth_texels.assign(n, 0.0f);
     else

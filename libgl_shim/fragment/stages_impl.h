@@ -14,6 +14,9 @@
 
 #include <cstdint>
 #include <cstring>
+#if defined(__AVX2__)
+#include <immintrin.h>  // the texel gather of fused_texture_impl.h
+#endif
 
 #include "fragment/block.h"
 #include "fragment/routine.h"
@@ -1076,6 +1079,10 @@ BlockFn fused_blend(bool bl, bool fog) { return bl ? fused_fog<D, ZW, Sm, true>(
 template <int D, bool ZW>
 BlockFn fused_shade(bool sm, bool bl, bool fog) { return sm ? fused_blend<D, ZW, true>(bl, fog) : fused_blend<D, ZW, false>(bl, fog); }
 
+#ifndef GLSHIM_ISA_SCALAR
+#include "fragment/fused_texture_impl.h"  // fused_tex_for
+#endif
+
 // The fused function of an exact key, or null. The scalar build has none: it
 // is the reference the fused routines of the other builds are compared with.
 BlockFn fused_for(const FragmentKey& k) {
@@ -1084,13 +1091,14 @@ BlockFn fused_for(const FragmentKey& k) {
     return nullptr;
 #else
     if (k.polygon_stipple || k.coverage || k.alpha_func != CompareFunc::Always || k.stencil || k.color_sum ||
-        k.logic || k.color != MaskClass::All || k.shade == ShadeKind::Phong || k.textured())
+        k.logic || k.color != MaskClass::All || k.shade == ShadeKind::Phong)
         return nullptr;
     if (k.fog != FogMode::Off && (k.fog != FogMode::Linear || k.fog_per_vertex)) return nullptr;
     const bool std_blend = k.blend_equation == BlendEquation::Add && k.src_rgb == BlendFactor::SrcAlpha &&
                            k.src_alpha == BlendFactor::SrcAlpha && k.dst_rgb == BlendFactor::OneMinusSrcAlpha &&
                            k.dst_alpha == BlendFactor::OneMinusSrcAlpha;
     if (k.blend && !std_blend) return nullptr;
+    if (k.textured()) return fused_tex_for(k);
     const bool sm = k.shade == ShadeKind::Smooth, fog = k.fog == FogMode::Linear;
     if (!k.depth) return fused_shade<0, false>(sm, k.blend, fog);
     if (k.depth_func == CompareFunc::Less)

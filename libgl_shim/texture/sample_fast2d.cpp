@@ -337,7 +337,8 @@ SampleFn pick_t(wrap::Mode wt, bool mipmapped, bool linear, bool mip_linear) {
 
 }  // namespace
 
-SampleFn choose_fast_2d(const Sampler& smp) {
+SampleFn choose_fast_2d(Sampler& smp) {
+    smp.fast_kind = Sampler::FastKind::None;
     if (!smp.complete || smp.target != Target::T2D || smp.base == BaseFormat::Depth) return nullptr;
     const Params& P = smp.params;
     const wrap::Mode ws = wrap::mode_of(P.wrap_s), wt = wrap::mode_of(P.wrap_t);
@@ -356,6 +357,12 @@ SampleFn choose_fast_2d(const Sampler& smp) {
         mipmapped = true;
     }
     const bool mip_linear = lod::min_is_mip_linear(P.min_filter);
+    using K = Sampler::FastKind;
+    smp.fast_kind = !mipmapped ? (linear ? K::Linear : K::Nearest)
+                    : mip_linear ? (linear ? K::LinearMipLinear : K::NearestMipLinear)
+                                 : (linear ? K::LinearMipNearest : K::NearestMipNearest);
+    smp.fast_edge_s = ws == wrap::ClampToEdge;
+    smp.fast_edge_t = wt == wrap::ClampToEdge;
     return ws == wrap::Repeat ? pick_t<wrap::Repeat>(wt, mipmapped, linear, mip_linear)
                               : pick_t<wrap::ClampToEdge>(wt, mipmapped, linear, mip_linear);
 }

@@ -5,7 +5,8 @@
 namespace glshim::texture {
 
 // The specialised function for a filled-in Sampler (views, levels, params,
-// needs_derivatives), or nullptr when the generic path must run.
-SampleFn choose_fast_2d(const Sampler& smp);
+// needs_derivatives), or nullptr when the generic path must run; also sets
+// smp.fast_kind, fast_edge_s and fast_edge_t to what it chose.
+SampleFn choose_fast_2d(Sampler& smp);
 
 }  // namespace glshim::texture

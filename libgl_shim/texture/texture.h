@@ -174,6 +174,14 @@ struct Sampler {
     // scale of a texel byte; depth textures: the depth in [0] in [0,1]).
     std::array<std::array<LevelView, kMaxTextureLevels>, kNumCubeFaces> views{};
     float border_texel[4] = {0, 0, 0, 0};
+    // What choose_fast_2d (texture/sample_fast2d.cpp) picked, for the fused
+    // textured fragment routines (fragment/fused_texture_impl.h), which inline
+    // the same formulas for these kinds and run the composed stages otherwise.
+    // None: the generic path. fast_edge_s/t: CLAMP_TO_EDGE (else REPEAT).
+    enum class FastKind : uint8_t { None, Nearest, Linear, NearestMipNearest, LinearMipNearest, NearestMipLinear,
+                                    LinearMipLinear };
+    FastKind fast_kind = FastKind::None;
+    bool fast_edge_s = false, fast_edge_t = false;
 };
 
 // Builds the sampler of an object's current state (texture/sampler.cpp).

@@ -3,7 +3,7 @@
 times (scalar, SSE2, AVX2) and picked at start-up by GLSHIM_SIMD; raster work
 is split over GLSHIM_THREADS threads. Every variant must give the same bytes.
 
-Renders every conformance stream whose name starts with frag_ plus a few
+Renders every conformance stream whose name starts with frag_ or tex_ plus a few
 others (lighting, depth, scissor) with gls-replay on our library, at the
 stream's @size or the default 64x64 and 160x120, under
   GLSHIM_SIMD = scalar, sse2, avx2   x   GLSHIM_THREADS = 1, 2
@@ -125,6 +125,21 @@ def main():
     if len(streams) < 80:
         print(f'simd paths: only {len(streams)} frag_*.gls streams in {a.cases} (issue 9 asks for 80 or more)')
         return 1
+    # Issue 10: the texture streams (fused textured routines against the
+    # scalar build's composed stages and sampler).
+    tex_streams = sorted(glob.glob(os.path.join(a.cases, 'tex_*.gls')))
+    if len(tex_streams) < 80:
+        print(f'simd paths: only {len(tex_streams)} tex_*.gls streams in {a.cases} (issue 10 asks for 80 or more)')
+        return 1
+    streams += tex_streams
+    # Streams for this test only (tests/simd/streams): the fused textured
+    # routines' kinds and options the conformance corpus does not reach
+    # (trilinear with LINEAR magnification, projective q, fog, blend, flat).
+    own = sorted(glob.glob(os.path.join(os.path.dirname(os.path.abspath(__file__)), 'streams', '*.gls')))
+    if not own:
+        print('simd paths: tests/simd/streams/*.gls missing')
+        return 1
+    streams += own
     for extra in EXTRA_STREAMS:
         p = os.path.join(a.cases, extra)
         if not os.path.exists(p):
@@ -157,7 +172,10 @@ def main():
     os.makedirs(a.out, exist_ok=True)
 
     def stem(s):
-        return os.path.splitext(os.path.relpath(s, a.cases))[0].replace('/', '_')
+        rel = os.path.relpath(s, a.cases)
+        if rel.startswith('..'):
+            rel = 'simd_' + os.path.basename(s)
+        return os.path.splitext(rel)[0].replace('/', '_')
 
     def run(job):
         s, size, (isa, threads) = job

@@ -1,0 +1,460 @@
+// Fused textured fragment routines: the commonest textured keys (one unit, a
+// 2D colour texture that texture/sample_fast2d.cpp samples, MODULATE, REPLACE
+// or DECAL, depth LESS/LEQUAL or none, flat or smooth colour, optionally the
+// standard blend and per-fragment linear fog) as one function each, row by row
+// in registers, instead of the composed stages' passes over the block's arrays.
+//
+// Every formula is the composed path's, operation for operation, so that the
+// bytes equal the scalar build's composed routine (tests/simd/simd_paths.py):
+//   stage_bary + stage_texture (q division, derivatives)  -> tex_coords_row
+//   wrap::nearest / wrap::linear (texture/sample_wrap.h)   -> nearest_index / linear_index
+//   weight8 + bilinear4 (texture/sample_fast2d.cpp)       -> bilinear8
+//   lod::lambda_of / levels_linear (texture/sample_lod.h) -> lambda_row / levels_linear_v
+//   stage_env (table 3.22)                                -> apply_env
+// The texture's kind (Sampler::fast_kind) is known only when the draw runs
+// (binding another texture keeps the routine): the entry function switches on
+// it per block and runs the composed stages for kinds it has no row code for.
+//
+// Included by stages_impl.h inside the ISA namespace (needs its helpers).
+
+// ------------------------------------------------------------------ texel selection (3.8.7, 3.8.8)
+
+// floorf_ of sample_lod.h on 8 lanes: t = float(int(x)); t - (t > x ? 1 : 0).
+inline v8f vfloor(v8f x) {
+    const v8f t = __builtin_convertvector(__builtin_convertvector(x, v8i), v8f);
+    return t - (v8f)((v8i)(t > x) & (v8i)splat(1.0f));
+}
+
+// One axis of a level as 8 lanes, REPEAT and CLAMP_TO_EDGE in one form: the
+// scaled coordinate clamped to [lo, hi] (REPEAT: +-2^23, 3.8.7 CLAMP_TO_EDGE:
+// [1/2, n - 1/2]), the index masked by and_m (REPEAT: n - 1, power of two;
+// edge: all ones) and limited to maxi = n - 1. For REPEAT the limit never
+// acts; for CLAMP_TO_EDGE the mask never does: each is wrap::nearest /
+// wrap::linear of that mode exactly.
+struct AxisV {
+    v8f fn, lo, hi;
+    v8i and_m, maxi;
+};
+constexpr float kWrapBig = 8388608.0f;  // wrap::kBig: 2^23
+inline AxisV axis_of(bool edge, v8i n, v8f fn) {
+    AxisV a;
+    a.fn = fn;
+    a.lo = edge ? splat(0.5f) : splat(-kWrapBig);
+    a.hi = edge ? fn - 0.5f : splat(kWrapBig);
+    a.and_m = edge ? v8i{} - 1 : n - 1;
+    a.maxi = n - 1;
+    return a;
+}
+inline v8i vmin_i(v8i a, v8i b) { return a < b ? a : b; }
+
+// wrap::nearest: i = floor(clamp(u)), then the mode's index rule.
+inline v8i nearest_index(v8f u, const AxisV& a) {
+    const v8f c = vmin(vmax(u, a.lo), a.hi);
+    const v8i i = __builtin_convertvector(vfloor(c), v8i);
+    return vmin_i(i & a.and_m, a.maxi);
+}
+
+// wrap::linear: i0 = floor(u - 1/2), i1 = i0 + 1, alpha = frac(u - 1/2),
+// with sample_fast2d's limit of i1 to n - 1 under CLAMP_TO_EDGE.
+inline void linear_index(v8f u, const AxisV& a, v8i& i0, v8i& i1, v8f& alpha) {
+    const v8f x = vmin(vmax(u, a.lo), a.hi) - 0.5f;
+    const v8f f = vfloor(x);
+    alpha = x - f;
+    const v8i i = __builtin_convertvector(f, v8i);
+    i0 = i & a.and_m;
+    i1 = vmin_i((i + 1) & a.and_m, a.maxi);
+}
+
+// weight8 of sample_fast2d.cpp: A = int(256 alpha + 1/2) in both 16-bit halves.
+inline v8u weight8v(v8f alpha) {
+    const v8u w = (v8u)__builtin_convertvector(alpha * 256.0f + 0.5f, v8i);
+    return w | (w << 16);
+}
+
+// tex[idx] of 8 lanes (every index is inside the level: the wrap rules above
+// keep garbage lanes' indices in range too).
+inline v8u gather(const uint32_t* tex, v8i idx) {
+#if defined(__AVX2__)
+    return (v8u)_mm256_i32gather_epi32(reinterpret_cast<const int*>(tex), (__m256i)idx, 4);
+#else
+    v8u r;
+    for (int k = 0; k < 8; ++k) r[k] = tex[idx[k]];
+    return r;
+#endif
+}
+
+typedef uint16_t v16h __attribute__((vector_size(32)));
+
+// bilinear4 of sample_fast2d.cpp on 8 lanes: along i on 16-bit integers
+// (t0 (256 - A) + t1 A, R with B and G with A in the halves of each word),
+// along j in float with beta; RGBA on the scale 0 .. 255 * 256.
+inline void bilinear8(v8u t00, v8u t10, v8u t01, v8u t11, v8u wa, v8f beta, v8f c[4]) {
+    const v8u m = v8u{} + 0x00FF00FFu, full = v8u{} + 0x01000100u, lo = v8u{} + 0xFFFFu;
+    const v16h a = (v16h)wa, na = (v16h)(full - wa);
+    const v8u rb0 = (v8u)((v16h)(t00 & m) * na + (v16h)(t10 & m) * a);
+    const v8u ga0 = (v8u)((v16h)((t00 >> 8) & m) * na + (v16h)((t10 >> 8) & m) * a);
+    const v8u rb1 = (v8u)((v16h)(t01 & m) * na + (v16h)(t11 & m) * a);
+    const v8u ga1 = (v8u)((v16h)((t01 >> 8) & m) * na + (v16h)((t11 >> 8) & m) * a);
+    const v8f r0 = __builtin_convertvector((v8i)(rb0 & lo), v8f), b0 = __builtin_convertvector((v8i)(rb0 >> 16), v8f);
+    const v8f g0 = __builtin_convertvector((v8i)(ga0 & lo), v8f), a0 = __builtin_convertvector((v8i)(ga0 >> 16), v8f);
+    const v8f r1 = __builtin_convertvector((v8i)(rb1 & lo), v8f), b1 = __builtin_convertvector((v8i)(rb1 >> 16), v8f);
+    const v8f g1 = __builtin_convertvector((v8i)(ga1 & lo), v8f), a1 = __builtin_convertvector((v8i)(ga1 >> 16), v8f);
+    c[0] = r0 + beta * (r1 - r0);
+    c[1] = g0 + beta * (g1 - g0);
+    c[2] = b0 + beta * (b1 - b0);
+    c[3] = a0 + beta * (a1 - a0);
+}
+constexpr float kTex1_255 = 1.0f / 255.0f;
+constexpr float kTex1_65280 = 1.0f / (255.0f * 256.0f);
+
+// Channel c of 8 texel words on the 0..255 scale, as float.
+inline v8f chan8(v8u w, int c) { return __builtin_convertvector((v8i)((w >> (8 * c)) & 0xFFu), v8f); }
+
+// ------------------------------------------------------------------ level of detail (3.8.8)
+
+// lod::log2_approx on 8 lanes (the same exponent bits and polynomial).
+inline v8f vlog2_approx(v8f x) {
+    const v8u b = (v8u)x;
+    const v8f e = __builtin_convertvector((v8i)((b >> 23) & 0xFFu) - 127, v8f);
+    const v8f m = (v8f)((b & 0x007FFFFFu) | 0x3F800000u);
+    const v8f t = m - 1.0f;
+    const v8f p =
+        t * (1.4418255f + t * (-0.70867891f + t * (0.41541119f + t * (-0.19440832f + t * 0.045850553f))));
+    return e + p;
+}
+
+// ------------------------------------------------------------------ the texture environment (table 3.22)
+
+// What stage_env does to the RGB and to the alpha for a mode and base format.
+enum class EnvRgb : uint8_t { Keep, Mul, Replace, Decal };
+enum class EnvAlpha : uint8_t { Keep, Mul, Replace };
+struct EnvOps {
+    EnvRgb rgb = EnvRgb::Keep;
+    EnvAlpha alpha = EnvAlpha::Keep;
+    bool ok = false;  // a mode the fused routines do (MODULATE, REPLACE, DECAL)
+};
+inline EnvOps env_ops(TexEnvMode m, uint8_t base_u8) {
+    using texture::BaseFormat;
+    const BaseFormat base = BaseFormat(base_u8);
+    const bool has_color = base != BaseFormat::Alpha;
+    const bool has_alpha = base == BaseFormat::Alpha || base == BaseFormat::LuminanceAlpha ||
+                           base == BaseFormat::RGBA || base == BaseFormat::Intensity;
+    EnvOps o;
+    o.ok = true;
+    switch (m) {
+        case TexEnvMode::Modulate:
+            o.rgb = has_color ? EnvRgb::Mul : EnvRgb::Keep;
+            o.alpha = has_alpha ? EnvAlpha::Mul : EnvAlpha::Keep;
+            break;
+        case TexEnvMode::Replace:
+            o.rgb = has_color ? EnvRgb::Replace : EnvRgb::Keep;
+            o.alpha = has_alpha ? EnvAlpha::Replace : EnvAlpha::Keep;
+            break;
+        case TexEnvMode::Decal:
+            o.rgb = base == BaseFormat::RGB ? EnvRgb::Replace : base == BaseFormat::RGBA ? EnvRgb::Decal : EnvRgb::Keep;
+            break;
+        default: o.ok = false;
+    }
+    return o;
+}
+
+inline void apply_env(const EnvOps& e, const v8f tx[4], v8f col[4]) {
+    switch (e.rgb) {
+        case EnvRgb::Keep: break;
+        case EnvRgb::Mul:
+            for (int c = 0; c < 3; ++c) col[c] = col[c] * tx[c];
+            break;
+        case EnvRgb::Replace:
+            for (int c = 0; c < 3; ++c) col[c] = tx[c];
+            break;
+        case EnvRgb::Decal:
+            for (int c = 0; c < 3; ++c) col[c] = col[c] * (splat(1.0f) - tx[3]) + tx[c] * tx[3];
+            break;
+    }
+    if (e.alpha == EnvAlpha::Mul) col[3] = col[3] * tx[3];
+    else if (e.alpha == EnvAlpha::Replace) col[3] = tx[3];
+}
+
+// ------------------------------------------------------------------ the routine
+
+// Kind: 1 NEAREST, 2 LINEAR (one level), 3 LINEAR_MIPMAP_LINEAR.
+template <int Depth /*0 off, 1 less, 2 lequal*/, bool ZW, int Kind>
+void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& tally) {
+    constexpr bool Mip = Kind == 3;
+    const FragmentKey& key = p.routine->key;
+    const uint64_t mask = b.mask;
+    tally.tested += popcount64(mask);
+    uint64_t passed = 0;
+    const v8f fx = splat(float(b.bx - p.ox)) + v8f{0, 1, 2, 3, 4, 5, 6, 7};
+    const int n = p.nvar;
+    const bool smooth = key.shade == ShadeKind::Smooth;
+    const bool blend = key.blend;
+    const bool fog = key.fog == FogMode::Linear;
+    const bool persp = key.perspective && !p.affine;  // stage_bary<perspective>
+    const bool tex_proj = p.state->perspective && !p.affine;  // stage_texture's derivatives
+    const EnvOps env = env_ops(key.tex[0].env, key.tex[0].base);
+    const int fog_at = fog ? p.state->layout.fog : 0;
+    const float za = p.z.a, zdx = p.z.dx, zdy = p.z.dy;
+    const int32_t z0 = p.z0;
+    const float sa = p.s.a, sdx = p.s.dx, sdy = p.s.dy;
+    const float q1a = p.q1.a, q1dx = p.q1.dx, q1dy = p.q1.dy, q2a = p.q2.a, q2dx = p.q2.dx, q2dy = p.q2.dy;
+    float cv0[4], cd1[4], cd2[4];
+    VarPlane cpl[4];
+    for (int c = 0; c < 4; ++c) {
+        cv0[c] = p.var[c];
+        cd1[c] = p.var[n + c];
+        cd2[c] = p.var[2 * n + c];
+        cpl[c] = affine_plane(p, c);
+    }
+    // The texture coordinates s, t, q of unit 0.
+    const int tb = p.state->layout.tex[0];
+    float tv0[4], td1[4], td2[4];
+    for (int k = 0; k < 4; ++k) {
+        tv0[k] = p.var[tb + k];
+        td1[k] = p.var[n + tb + k];
+        td2[k] = p.var[2 * n + tb + k];
+    }
+    const bool q_one = tv0[3] == 1.0f && td1[3] == 0.0f && td2[3] == 0.0f;
+    const float fv0 = p.var[fog_at], fd1 = p.var[n + fog_at], fd2 = p.var[2 * n + fog_at];
+    const float fog_e = p.params->fog_end, fog_sc = p.params->fog_scale;
+    const float fog_c[3] = {p.params->fog_color[0], p.params->fog_color[1], p.params->fog_color[2]};
+
+    // The sampler (sample_single / sample_mip of sample_fast2d.cpp).
+    const texture::Sampler& smp = *p.params->tex[0].sampler;
+    const texture::LevelView& lb = smp.views[0][size_t(smp.base_level)];
+    const uint32_t* const tex0 = lb.texels;
+    const int sh0 = __builtin_ctz(unsigned(lb.w));
+    const AxisV ax0 = axis_of(smp.fast_edge_s, v8i{} + lb.w, splat(lb.fw));
+    const AxisV ay0 = axis_of(smp.fast_edge_t, v8i{} + lb.h, splat(lb.fh));
+    // Mipmaps: the levels' texels and the lambda setup (lod::make_setup).
+    const uint32_t* lev_ptr[texture::kMaxTextureLevels] = {};
+    float lod_bias = 0, min_lod = 0, max_lod = 0;
+    int nlev = 0;
+    if constexpr (Mip) {
+        const float bias = smp.params.lod_bias + p.params->tex[0].lod_bias;
+        lod_bias = bias > -texture::kMaxTextureLodBias ? bias : -texture::kMaxTextureLodBias;
+        lod_bias = lod_bias < texture::kMaxTextureLodBias ? lod_bias : texture::kMaxTextureLodBias;
+        min_lod = smp.params.min_lod;
+        max_lod = smp.params.max_lod;
+        nlev = smp.max_level - smp.base_level;
+        for (int k = 0; k <= nlev; ++k) lev_ptr[k] = smp.views[0][size_t(smp.base_level + k)].texels;
+    }
+
+    uint32_t* const color_base = t.color;
+    uint32_t* const depth_base = t.depth;
+    const size_t width = size_t(t.width);
+    const int ncols = b.ncols, bx = b.bx, by = b.by, oy = p.oy;
+    const bool full = ncols == 8;
+    for (int r = 0; r < 8; ++r) {
+        uint32_t rm = uint32_t((mask >> (8 * r)) & 0xFFu);
+        if (!rm) continue;
+        const float fy = float(by - oy + r);
+        const size_t off = size_t(by + r) * width + size_t(bx);
+        if constexpr (Depth != 0) {
+            uint32_t* zrow = depth_base + off;
+            v8u zold = {};
+            if (full) std::memcpy(&zold, zrow, sizeof(zold));
+            else for (int k = 0; k < ncols; ++k) zold[k] = zrow[k];
+            const v8i z = depth_row(za + zdy * fy, zdx, fx, z0);
+            const v8i st = (v8i)(zold & kDepthMax);
+            const v8i pass = Depth == 1 ? (v8i)(z < st) : (v8i)(z <= st);
+            rm &= bits8(pass);
+            if (!rm) continue;
+            if constexpr (ZW) {
+                const v8u zw = (zold & ~kDepthMax) | (v8u)z;
+                if (rm == 0xFFu && full) {
+                    std::memcpy(zrow, &zw, sizeof(zw));
+                } else {
+                    for (uint32_t m = rm; m; m &= m - 1) {
+                        const int k = __builtin_ctz(m);
+                        zrow[k] = zw[k];
+                    }
+                }
+            }
+        }
+        // stage_bary: the barycentric weights (perspective-correct or linear).
+        v8f p1, p2, inv = {};
+        {
+            const float sr = sa + sdy * fy, q1r = q1a + q1dy * fy, q2r = q2a + q2dy * fy;
+            if (persp || (Mip && tex_proj)) inv = splat(1.0f) / (splat(sr) + splat(sdx) * fx);
+            if (persp) {
+                p1 = (splat(q1r) + splat(q1dx) * fx) * inv;
+                p2 = (splat(q2r) + splat(q2dx) * fx) * inv;
+            } else {
+                p1 = splat(q1r) + splat(q1dx) * fx;
+                p2 = splat(q2r) + splat(q2dx) * fx;
+            }
+        }
+        // stage_color_flat / stage_color_smooth.
+        v8f col[4];
+        for (int c = 0; c < 4; ++c) {
+            if (!smooth) col[c] = splat(cv0[c]);
+            else if (p.affine) col[c] = splat(cpl[c].a + cpl[c].dy * fy) + splat(cpl[c].dx) * fx;
+            else col[c] = (splat(cv0[c]) + p1 * cd1[c]) + p2 * cd2[c];
+        }
+        // stage_texture: s, t (and q), divided by q; derivatives for mipmaps.
+        v8f tc[2], q = {};
+        v8f dx[2] = {}, dy[2] = {}, dqx = {}, dqy = {};
+        v8f dp1x = {}, dp1y = {}, dp2x = {}, dp2y = {};
+        if constexpr (Mip) {
+            if (tex_proj) {
+                dp1x = (splat(q1dx) - p1 * sdx) * inv;
+                dp1y = (splat(q1dy) - p1 * sdy) * inv;
+                dp2x = (splat(q2dx) - p2 * sdx) * inv;
+                dp2y = (splat(q2dy) - p2 * sdy) * inv;
+            } else {
+                dp1x = splat(q1dx);
+                dp1y = splat(q1dy);
+                dp2x = splat(q2dx);
+                dp2y = splat(q2dy);
+            }
+        }
+        for (int k = 0; k < 2; ++k) {
+            tc[k] = (splat(tv0[k]) + p1 * td1[k]) + p2 * td2[k];
+            if constexpr (Mip) {
+                dx[k] = td1[k] * dp1x + td2[k] * dp2x;
+                dy[k] = td1[k] * dp1y + td2[k] * dp2y;
+            }
+        }
+        if (!q_one) {
+            q = (splat(tv0[3]) + p1 * td1[3]) + p2 * td2[3];
+            if constexpr (Mip) {
+                dqx = td1[3] * dp1x + td2[3] * dp2x;
+                dqy = td1[3] * dp1y + td2[3] * dp2y;
+            }
+            const v8f iq = splat(1.0f) / q;
+            for (int k = 0; k < 2; ++k) {
+                const v8f u = tc[k] * iq;
+                if constexpr (Mip) {
+                    dx[k] = (dx[k] - u * dqx) * iq;
+                    dy[k] = (dy[k] - u * dqy) * iq;
+                }
+                tc[k] = u;
+            }
+        }
+        // The sample function.
+        v8f tx[4];
+        if constexpr (Kind == 1) {
+            const v8i i = nearest_index(tc[0] * lb.fw, ax0);
+            const v8i j = nearest_index(tc[1] * lb.fh, ay0);
+            const v8u w = gather(tex0, (j << sh0) + i);
+            for (int c = 0; c < 4; ++c) tx[c] = chan8(w, c) * kTex1_255;
+        } else if constexpr (Kind == 2) {
+            v8i i0, i1, j0, j1;
+            v8f al, be;
+            linear_index(tc[0] * lb.fw, ax0, i0, i1, al);
+            linear_index(tc[1] * lb.fh, ay0, j0, j1, be);
+            const v8i r0 = j0 << sh0, r1 = j1 << sh0;
+            v8f v[4];
+            bilinear8(gather(tex0, r0 + i0), gather(tex0, r0 + i1), gather(tex0, r1 + i0), gather(tex0, r1 + i1),
+                      weight8v(al), be, v);
+            for (int c = 0; c < 4; ++c) tx[c] = v[c] * kTex1_65280;
+        } else {
+            // sample_mip pass 1: rho^2, lambda, the two levels and frac(lambda).
+            const v8f ux = dx[0] * lb.fw, vx = dx[1] * lb.fh;
+            const v8f uy = dy[0] * lb.fw, vy = dy[1] * lb.fh;
+            v8f rx2 = ux * ux, ry2 = uy * uy;
+            rx2 = rx2 + vx * vx;
+            ry2 = ry2 + vy * vy;
+            const v8f rho2 = vmax(rx2, ry2);  // rx2 > ry2 ? rx2 : ry2
+            v8f lambda = splat(0.5f) * vlog2_approx(rho2) + lod_bias;
+            lambda = vmin(vmax(lambda, splat(min_lod)), splat(max_lod));
+            const v8f l = vmin(vmax(lambda, splat(0.0f)), splat(64.0f));
+            const v8i top = (v8i)(l >= float(nlev));
+            const v8f fl = vfloor(l);
+            const v8i fli = __builtin_convertvector(fl, v8i);
+            const v8i lev[2] = {top ? v8i{} + nlev : fli, top ? v8i{} + nlev : fli + 1};
+            const v8f fr = top ? splat(0.0f) : l - fl;
+            // Passes 2-4 for each level: addresses, texels, LINEAR.
+            v8f lv[2][4];
+            for (int s = 0; s < 2; ++s) {
+                const v8f scale = (v8f)((127 - lev[s]) << 23);  // 2^-k
+                const v8f fw = vmax(splat(lb.fw) * scale, splat(1.0f));
+                const v8f fh = vmax(splat(lb.fh) * scale, splat(1.0f));
+                const v8i w = __builtin_convertvector(fw, v8i), h = __builtin_convertvector(fh, v8i);
+                const AxisV ax = axis_of(smp.fast_edge_s, w, fw), ay = axis_of(smp.fast_edge_t, h, fh);
+                v8i i0, i1, j0, j1;
+                v8f al, be;
+                linear_index(tc[0] * fw, ax, i0, i1, al);
+                linear_index(tc[1] * fh, ay, j0, j1, be);
+                const v8i r0 = j0 * w, r1 = j1 * w;
+                const v8i a00 = r0 + i0, a10 = r0 + i1, a01 = r1 + i0, a11 = r1 + i1;
+                v8u t00, t10, t01, t11;
+                for (int k = 0; k < 8; ++k) {
+                    const uint32_t* tp = lev_ptr[lev[s][k]];
+                    t00[k] = tp[a00[k]];
+                    t10[k] = tp[a10[k]];
+                    t01[k] = tp[a01[k]];
+                    t11[k] = tp[a11[k]];
+                }
+                bilinear8(t00, t10, t01, t11, weight8v(al), be, lv[s]);
+            }
+            // 3.8.8: (1 - frac(lambda)) tau1 + frac(lambda) tau2, then the scale.
+            for (int c = 0; c < 4; ++c) tx[c] = (lv[0][c] + fr * (lv[1][c] - lv[0][c])) * kTex1_65280;
+        }
+        apply_env(env, tx, col);
+        if (fog) {
+            const v8f f = clamp01v((splat(fog_e) - ((splat(fv0) + p1 * fd1) + p2 * fd2)) * fog_sc);
+            for (int c = 0; c < 3; ++c) col[c] = f * col[c] + (splat(1.0f) - f) * fog_c[c];
+        }
+        uint32_t* crow = color_base + off;
+        if (blend) {
+            v8u dw = {};
+            if (full) std::memcpy(&dw, crow, sizeof(dw));
+            else for (int k = 0; k < ncols; ++k) dw[k] = crow[k];
+            const v8f a = clamp01v(col[3]);
+            for (int c = 0; c < 4; ++c) {
+                const v8f d = __builtin_convertvector((v8i)((dw >> (8 * c)) & 0xFFu), v8f) / 255.0f;
+                col[c] = clamp01v(clamp01v(col[c]) * a + d * (splat(1.0f) - a));
+            }
+        }
+        const v8u w = pack_row(col[0], col[1], col[2], col[3]);
+        if (rm == 0xFFu && full) {
+            std::memcpy(crow, &w, sizeof(w));
+        } else {
+            for (uint32_t m = rm; m; m &= m - 1) {
+                const int k = __builtin_ctz(m);
+                crow[k] = w[k];
+            }
+        }
+        passed |= uint64_t(rm) << (8 * r);
+    }
+    b.mask = passed;
+    tally.passed += popcount64(passed);
+}
+
+// The entry of a textured key: the row code of the bound texture's kind, or
+// the composed stages (another kind, the generic path).
+template <int Depth, bool ZW, bool Deriv>
+void fused_tex_entry(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& tally) {
+    using K = texture::Sampler::FastKind;
+    const K kind = p.params->tex[0].sampler->fast_kind;
+    if constexpr (!Deriv) {
+        if (kind == K::Linear) return fused_tex<Depth, ZW, 2>(p, t, b, tally);
+        if (kind == K::Nearest) return fused_tex<Depth, ZW, 1>(p, t, b, tally);
+    } else {
+        if (kind == K::LinearMipLinear) return fused_tex<Depth, ZW, 3>(p, t, b, tally);
+    }
+    run_stages(p, t, b, tally);
+}
+
+template <int D, bool ZW>
+BlockFn fused_tex_deriv(bool deriv) {
+    return deriv ? &fused_tex_entry<D, ZW, true> : &fused_tex_entry<D, ZW, false>;
+}
+
+// The fused textured function of a key (already checked: no stage outside the
+// fused set), or null.
+BlockFn fused_tex_for(const FragmentKey& k) {
+    for (int u = 1; u < 4; ++u)
+        if (k.tex[u].on) return nullptr;
+    if (!k.tex[0].on || k.tex[0].target != uint8_t(texture::Target::T2D)) return nullptr;
+    if (!env_ops(k.tex[0].env, k.tex[0].base).ok) return nullptr;
+    const bool d = k.tex[0].derivatives;
+    if (!k.depth) return fused_tex_deriv<0, false>(d);
+    if (k.depth_func == CompareFunc::Less)
+        return k.depth_write ? fused_tex_deriv<1, true>(d) : fused_tex_deriv<1, false>(d);
+    if (k.depth_func == CompareFunc::Lequal)
+        return k.depth_write ? fused_tex_deriv<2, true>(d) : fused_tex_deriv<2, false>(d);
+    return nullptr;
+}

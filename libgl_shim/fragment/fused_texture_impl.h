@@ -58,9 +58,13 @@ inline v8i nearest_index(v8f u, const AxisV& a) {
 // with sample_fast2d's limit of i1 to n - 1 under CLAMP_TO_EDGE.
 inline void linear_index(v8f u, const AxisV& a, v8i& i0, v8i& i1, v8f& alpha) {
     const v8f x = vmin(vmax(u, a.lo), a.hi) - 0.5f;
-    const v8f f = vfloor(x);
+    // vfloor with int(f) taken from the truncation: ti - 1 where it rounded up.
+    const v8i ti = __builtin_convertvector(x, v8i);
+    const v8f t = __builtin_convertvector(ti, v8f);
+    const v8i up = (v8i)(t > x);
+    const v8f f = t - (v8f)(up & (v8i)splat(1.0f));
     alpha = x - f;
-    const v8i i = __builtin_convertvector(f, v8i);
+    const v8i i = ti + up;
     i0 = i & a.and_m;
     i1 = vmin_i((i + 1) & a.and_m, a.maxi);
 }
@@ -80,6 +84,43 @@ inline v8u gather(const uint32_t* tex, v8i idx) {
     v8u r;
     for (int k = 0; k < 8; ++k) r[k] = tex[idx[k]];
     return r;
+#endif
+}
+
+// The four texels of LINEAR for 8 lanes that share the rows j0, j1 and whose
+// i1 = i0 + 1 (no wrap between them) lie within 9 consecutive texels of a row
+// (magnification, about one texel a pixel, mipmaps at their level): two
+// overlapping loads of each row and a lane permutation each, instead of four
+// gathers. Returns false (the caller gathers) for any other row of lanes.
+// Only a faster way to load the same words: the bytes do not depend on it.
+inline bool span_fetch(const uint32_t* tex, int w, int stride, v8i i0, v8i i1, v8i j0, v8i j1, v8u& t00, v8u& t10,
+                       v8u& t01, v8u& t11) {
+#if defined(__AVX2__)
+    const int j0s = j0[0], j1s = j1[0];
+    if (bits8((v8i)(j0 == j0s) & (v8i)(j1 == j1s) & (v8i)(i1 == i0 + 1)) != 0xFFu) return false;
+    const __m256i v = (__m256i)i0;
+    __m256i mn = _mm256_min_epi32(v, _mm256_permute2x128_si256(v, v, 1));
+    __m256i mx = _mm256_max_epi32(v, _mm256_permute2x128_si256(v, v, 1));
+    mn = _mm256_min_epi32(mn, _mm256_shuffle_epi32(mn, 0x4E));
+    mx = _mm256_max_epi32(mx, _mm256_shuffle_epi32(mx, 0x4E));
+    mn = _mm256_min_epi32(mn, _mm256_shuffle_epi32(mn, 0xB1));
+    mx = _mm256_max_epi32(mx, _mm256_shuffle_epi32(mx, 0xB1));
+    int base = _mm256_cvtsi256_si32(mn);
+    const int hi = _mm256_cvtsi256_si32(mx);
+    base = base < w - 9 ? base : w - 9;  // the loads read texels base .. base + 8 of the row
+    if (base < 0 || hi - base > 7) return false;
+    const __m256i off = (__m256i)(i0 - base);
+    const uint32_t* r0 = tex + size_t(j0s) * size_t(stride) + size_t(base);
+    const uint32_t* r1 = tex + size_t(j1s) * size_t(stride) + size_t(base);
+    t00 = (v8u)_mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(r0)), off);
+    t10 = (v8u)_mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(r0 + 1)), off);
+    t01 = (v8u)_mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(r1)), off);
+    t11 = (v8u)_mm256_permutevar8x32_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(r1 + 1)), off);
+    return true;
+#else
+    (void)tex, (void)w, (void)stride, (void)i0, (void)i1, (void)j0, (void)j1;
+    (void)t00, (void)t10, (void)t01, (void)t11;
+    return false;
 #endif
 }
 
@@ -344,10 +385,16 @@ void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& 
             v8f al, be;
             linear_index(tc[0] * lb.fw, ax0, i0, i1, al);
             linear_index(tc[1] * lb.fh, ay0, j0, j1, be);
-            const v8i r0 = j0 << sh0, r1 = j1 << sh0;
+            v8u t00, t10, t01, t11;
+            if (!span_fetch(tex0, lb.w, lb.w, i0, i1, j0, j1, t00, t10, t01, t11)) {
+                const v8i r0 = j0 << sh0, r1 = j1 << sh0;
+                t00 = gather(tex0, r0 + i0);
+                t10 = gather(tex0, r0 + i1);
+                t01 = gather(tex0, r1 + i0);
+                t11 = gather(tex0, r1 + i1);
+            }
             v8f v[4];
-            bilinear8(gather(tex0, r0 + i0), gather(tex0, r0 + i1), gather(tex0, r1 + i0), gather(tex0, r1 + i1),
-                      weight8v(al), be, v);
+            bilinear8(t00, t10, t01, t11, weight8v(al), be, v);
             for (int c = 0; c < 4; ++c) tx[c] = v[c] * kTex1_65280;
         } else {
             // sample_mip pass 1: rho^2, lambda, the two levels and frac(lambda).
@@ -380,12 +427,16 @@ void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& 
                 const v8i r0 = j0 * w, r1 = j1 * w;
                 const v8i a00 = r0 + i0, a10 = r0 + i1, a01 = r1 + i0, a11 = r1 + i1;
                 v8u t00, t10, t01, t11;
-                for (int k = 0; k < 8; ++k) {
-                    const uint32_t* tp = lev_ptr[lev[s][k]];
-                    t00[k] = tp[a00[k]];
-                    t10[k] = tp[a10[k]];
-                    t01[k] = tp[a01[k]];
-                    t11[k] = tp[a11[k]];
+                const int k0 = lev[s][0];
+                const bool one_level = bits8((v8i)(lev[s] == k0)) == 0xFFu;
+                if (!one_level || !span_fetch(lev_ptr[k0], w[0], w[0], i0, i1, j0, j1, t00, t10, t01, t11)) {
+                    for (int k = 0; k < 8; ++k) {
+                        const uint32_t* tp = lev_ptr[lev[s][k]];
+                        t00[k] = tp[a00[k]];
+                        t10[k] = tp[a10[k]];
+                        t01[k] = tp[a01[k]];
+                        t11[k] = tp[a11[k]];
+                    }
                 }
                 bilinear8(t00, t10, t01, t11, weight8v(al), be, lv[s]);
             }
@@ -435,7 +486,9 @@ void fused_tex_entry(const Prim& p, const Target& t, FragBlock& b, raster::FragT
     } else {
         if (kind == K::LinearMipLinear) return fused_tex<Depth, ZW, 3>(p, t, b, tally);
     }
+    const uint64_t before = tally.tested;
     run_stages(p, t, b, tally);
+    tally.composed += tally.tested - before;
 }
 
 template <int D, bool ZW>

@@ -96,6 +96,8 @@ struct Target {
 struct FragTally {
     uint64_t tested = 0;  // fragments that reached the fragment operations
     uint64_t passed = 0;  // fragments that passed every test
+    uint64_t composed = 0;  // of tested: a fused routine ran the composed stages for them
+                            // (fragment/fused_texture_impl.h: a sampler kind without row code)
 };
 
 enum class PrimKind : uint8_t { Triangle, Line, Point, Clear };

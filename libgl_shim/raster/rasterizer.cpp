@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <deque>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "fragment/fragment_ops.h"
@@ -44,6 +45,7 @@ namespace {
 struct alignas(64) ThreadCounters {
     std::atomic<uint64_t> tested{0}, passed{0};
     std::atomic<uint64_t> path[kNumPrimKinds][fragment::kMaxRoutineIds] = {};
+    std::atomic<uint64_t> composed[kNumPrimKinds][fragment::kMaxRoutineIds] = {};
 
     static void bump(std::atomic<uint64_t>& c, uint64_t n) {
         c.store(c.load(std::memory_order_relaxed) + n, std::memory_order_relaxed);
@@ -53,11 +55,14 @@ struct alignas(64) ThreadCounters {
         bump(tested, t.tested);
         bump(passed, t.passed);
         bump(path[int(p.kind)][p.routine ? p.routine->id : 0], t.tested);
+        if (t.composed) bump(composed[int(p.kind)][p.routine ? p.routine->id : 0], t.composed);
     }
     void reset() {
         tested.store(0, std::memory_order_relaxed);
         passed.store(0, std::memory_order_relaxed);
         for (auto& k : path)
+            for (auto& c : k) c.store(0, std::memory_order_relaxed);
+        for (auto& k : composed)
             for (auto& c : k) c.store(0, std::memory_order_relaxed);
     }
 };
@@ -634,10 +639,16 @@ std::vector<std::pair<std::string, uint64_t>> RasterizerImpl::path_counts() cons
     std::vector<std::pair<std::string, uint64_t>> out;
     for (int kind = 0; kind < kNumPrimKinds; ++kind) {
         for (int k = 0; k < fragment::kMaxRoutineIds; ++k) {
-            uint64_t n = 0;
-            for (const auto& c : counters_) n += c->path[kind][k].load(std::memory_order_relaxed);
+            uint64_t n = 0, nc = 0;
+            for (const auto& c : counters_) {
+                n += c->path[kind][k].load(std::memory_order_relaxed);
+                nc += c->composed[kind][k].load(std::memory_order_relaxed);
+            }
             const fragment::FragmentRoutine* r = fragment::routine_by_id(k);
-            if (n && r) out.emplace_back(std::string(kPrimKindNames[kind]) + ' ' + r->name, n);
+            if (!n || !r) continue;
+            std::string name = std::string(kPrimKindNames[kind]) + ' ' + r->name;
+            if (nc) name += " (" + std::to_string(nc) + " of them by the composed stages: a sampler without fused rows)";
+            out.emplace_back(std::move(name), n);
         }
     }
     return out;

@@ -609,7 +609,8 @@ void unlimit() {
 
 // Runs `scenario` in a forked child (its own context: the parent's raster
 // threads do not exist there; one malloc arena, so that a raster thread's
-// first allocation maps no new 64 MB arena under the limit) and returns its
+// first allocation maps no new 64 MB arena under the limit; large blocks
+// always mapped and unmapped) and returns its
 // report through a pipe. The scenario sets its limits step by step.
 bool run_in_child(void (*scenario)(OomReport&), OomReport& out, std::string& why) {
     int fds[2];
@@ -626,6 +627,11 @@ bool run_in_child(void (*scenario)(OomReport&), OomReport& out, std::string& why
         close(fds[0]);
         OomReport r;
         mallopt(M_ARENA_MAX, 1);
+        // Every block from 256 KB up is its own mapping, unmapped when freed
+        // (a fixed threshold; glibc's dynamic one would serve later blocks
+        // from freed heap inside the limit), so each limit below means what it says.
+        mallopt(M_MMAP_THRESHOLD, 256 * 1024);
+        mallopt(M_TRIM_THRESHOLD, 256 * 1024);
         {
             Offscreen os(16, 16);
             if (os.ok()) {

@@ -343,9 +343,15 @@ if(TARGET GL)
   find_package(GTest REQUIRED)
   add_executable(glshim_unit_texture_lifetime unit/test_texture_lifetime.cpp)
   target_link_libraries(glshim_unit_texture_lifetime PRIVATE GL GTest::gtest GTest::gtest_main Threads::Threads)
-  add_test(NAME unit.texture_lifetime COMMAND glshim_unit_texture_lifetime)
-  set_tests_properties(unit.texture_lifetime PROPERTIES LABELS unit TIMEOUT 300)
-  glshim_sanitize_tests(TARGETS glshim_unit_texture_lifetime TESTS unit.texture_lifetime)
+  # The out-of-memory case in a process of its own: its forked child must not
+  # inherit a heap that earlier tests left free blocks in (they would serve
+  # allocations inside the address-space limit).
+  add_test(NAME unit.texture_lifetime COMMAND glshim_unit_texture_lifetime
+    --gtest_filter=-TextureLifetime.ImagesLargerThanMemoryAllows)
+  add_test(NAME unit.texture_out_of_memory COMMAND glshim_unit_texture_lifetime
+    --gtest_filter=TextureLifetime.ImagesLargerThanMemoryAllows)
+  set_tests_properties(unit.texture_lifetime unit.texture_out_of_memory PROPERTIES LABELS unit TIMEOUT 300)
+  glshim_sanitize_tests(TARGETS glshim_unit_texture_lifetime TESTS unit.texture_lifetime unit.texture_out_of_memory)
 endif()
 # ---------------------------------------------------------------------------
 

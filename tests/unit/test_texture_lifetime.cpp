@@ -607,6 +607,9 @@ void unlimit() {
     setrlimit(RLIMIT_AS, &lim);
 }
 
+// (ctest runs this case in a process of its own, unit.texture_out_of_memory:
+// free heap blocks left by earlier tests would be inherited by the child and
+// serve allocations inside the limit.)
 // Runs `scenario` in a forked child (its own context: the parent's raster
 // threads do not exist there; one malloc arena, so that a raster thread's
 // first allocation maps no new 64 MB arena under the limit; large blocks

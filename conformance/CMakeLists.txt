@@ -65,7 +65,7 @@ target_link_libraries(gls-unit PRIVATE gls_stream)
 add_test(NAME conformance.unit.parser COMMAND gls-unit parser ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad)
 add_test(NAME conformance.unit.diff COMMAND gls-unit diff)
 add_test(NAME conformance.unit.cases_parse COMMAND gls-unit cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
-add_test(NAME conformance.unit.pending_cases_parse COMMAND gls-unit cases ${CMAKE_CURRENT_SOURCE_DIR}/cases/pending 1)
+add_test(NAME conformance.unit.pending_cases_parse COMMAND gls-unit cases ${CMAKE_CURRENT_SOURCE_DIR}/cases/pending 0)
 add_test(NAME conformance.unit.replay_message
   COMMAND gls-replay --check ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad/unknown_function.gls)
 set_tests_properties(conformance.unit.replay_message PROPERTIES

@@ -224,18 +224,16 @@ void sample_mip(const Sampler& smp, const SampleInput& in, float out[4][64]) {
     alignas(32) uint32_t tx[NL][4][64];
     // Pass 1: lambda and the levels (eq. 3.19, 3.20; rho from the base level).
     if (in.dsdx && in.dsdy && in.dtdx && in.dtdy) {
-        const float* __restrict DSX = in.dsdx;
-        const float* __restrict DSY = in.dsdy;
-        const float* __restrict DTX = in.dtdx;
-        const float* __restrict DTY = in.dtdy;
+        lod::QuadDerivs D;  // per 2x2 quad (sample_lod.h)
+        lod::quad_derivatives(in, 2, D);
+        const float* __restrict DSX = D.d[0];
+        const float* __restrict DSY = D.d[1];
+        const float* __restrict DTX = D.d[2];
+        const float* __restrict DTY = D.d[3];
         for (int l = l0; l < l1; ++l) {
             const float ux = DSX[l] * fw0, vx = DTX[l] * fh0;
             const float uy = DSY[l] * fw0, vy = DTY[l] * fh0;
-            float rx2 = ux * ux, ry2 = uy * uy;
-            rx2 = rx2 + vx * vx;
-            ry2 = ry2 + vy * vy;
-            const float rho2 = rx2 > ry2 ? rx2 : ry2;
-            const float lambda = lod::lambda_of(rho2, L);
+            const float lambda = lod::lambda_of(lod::rho_of(ux, uy, vx, vy, 0.0f, 0.0f), L);
             if constexpr (MipLinear) {
                 int k1, k2;
                 float f;

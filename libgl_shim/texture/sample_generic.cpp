@@ -123,6 +123,10 @@ void sample_generic(const Sampler& smp, const SampleInput& in, float out[4][64])
     S.border = smp.border_texel;
     const int b = smp.base_level;
     const float scale = S.is_depth ? 1.0f : k1_255;
+    // 3.8.8: the derivatives of (s, t, r) per 2x2 quad (sample_lod.h); those
+    // of coordinates the target does not use are 0.
+    lod::QuadDerivs D;
+    if (S.use_lod) lod::quad_derivatives(in, S.cube ? 3 : S.dims, D);
 
     for (int l = in.l0; l < in.l1; ++l) {
         float s = in.s[l];
@@ -146,10 +150,8 @@ void sample_generic(const Sampler& smp, const SampleInput& in, float out[4][64])
         float f = 0.0f;
         bool two = false;
         if (S.use_lod) {
-            float dx[3] = {in.dsdx[l], S.dims >= 2 || S.cube ? in.dtdx[l] : 0.0f,
-                           S.dims >= 3 || S.cube ? in.drdx[l] : 0.0f};
-            float dy[3] = {in.dsdy[l], S.dims >= 2 || S.cube ? in.dtdy[l] : 0.0f,
-                           S.dims >= 3 || S.cube ? in.drdy[l] : 0.0f};
+            float dx[3] = {D.d[0][l], D.d[2][l], D.d[4][l]};
+            float dy[3] = {D.d[1][l], D.d[3][l], D.d[5][l]};
             if (S.cube) {  // the face coordinates' derivatives by the chain rule
                 float a, c;
                 cube::derivs(cf, dx, a, c);
@@ -163,17 +165,7 @@ void sample_generic(const Sampler& smp, const SampleInput& in, float out[4][64])
             // eq. 3.19 / 3.20: rho from (u, v, w) = (s w_t, t h_t, r d_t) of the base level.
             const float ux = dx[0] * lb.fw, vx = dx[1] * lb.fh, wx = dx[2] * lb.fd;
             const float uy = dy[0] * lb.fw, vy = dy[1] * lb.fh, wy = dy[2] * lb.fd;
-            float rx2 = ux * ux, ry2 = uy * uy;
-            if (S.dims >= 2) {
-                rx2 = rx2 + vx * vx;
-                ry2 = ry2 + vy * vy;
-            }
-            if (S.dims >= 3) {
-                rx2 = rx2 + wx * wx;
-                ry2 = ry2 + wy * wy;
-            }
-            const float rho2 = rx2 > ry2 ? rx2 : ry2;
-            const float lambda = lod::lambda_of(rho2, S.L);
+            const float lambda = lod::lambda_of(lod::rho_of(ux, uy, vx, vy, wx, wy), S.L);
             if (lambda > S.L.c) {  // minification
                 linear = S.min_linear;
                 if (S.mip) {

@@ -69,12 +69,91 @@ inline LodSetup make_setup(const Sampler& smp, float unit_bias) {
     return s;
 }
 
-// 3.8.8: lambda from rho^2 = max(|d(u,v,w)/dx|^2, |d(u,v,w)/dy|^2):
-// lambda_base = log2(rho) = log2(rho^2) / 2, plus the bias, then clamped to
-// [TEXTURE_MIN_LOD, TEXTURE_MAX_LOD] (NaN gives MIN_LOD).
-inline float lambda_of(float rho2, const LodSetup& s) {
-    const float l = 0.5f * log2_approx(rho2) + s.bias;
+// 3.8.8: the scale factor rho from the partial derivatives of
+// (u, v, w) = (s w_t, t h_t, r d_t) of the base level along window x and y.
+// Eq. 3.21 defines rho as the longer of the two derivative vectors; the
+// section allows any f(x, y) continuous and monotonically increasing in each
+// |du/dx| ... |dw/dy| with max(m_u, m_v, m_w) <= f <= m_u + m_v + m_w, where
+// m_u = max(|du/dx|, |du/dy|) (and so on). We use the lower bound,
+// f = max(m_u, m_v, m_w) = the largest absolute partial derivative, which is
+// what the conformance reference (Mesa 22.3 llvmpipe, its default "rho
+// approximation") uses: with the vector lengths a receding or rotated texture
+// selected up to log2(sqrt 2) = 0.5 levels coarser than the reference.
+// Unused dimensions pass 0. Plain float operations (|x| by a select, no
+// libm): every build gives the same bits. NaN gives NaN or a NaN-free
+// operand (the clamp of lambda_of brings either into range).
+inline float absf(float x) { return x < 0.0f ? -x : x; }
+inline float rho_of(float ux, float uy, float vx, float vy, float wx, float wy) {
+    float mu = absf(ux), m = absf(uy);
+    mu = mu > m ? mu : m;
+    float mv = absf(vx);
+    m = absf(vy);
+    mv = mv > m ? mv : m;
+    float mw = absf(wx);
+    m = absf(wy);
+    mw = mw > m ? mw : m;
+    float r = mu > mv ? mu : mv;
+    return r > mw ? r : mw;
+}
+
+// 3.8.8: lambda_base = log2(rho), plus the bias, then clamped to
+// [TEXTURE_MIN_LOD, TEXTURE_MAX_LOD] (NaN gives MIN_LOD). rho = 2^k gives
+// lambda_base = k exactly (log2_approx).
+inline float lambda_of(float rho, const LodSetup& s) {
+    const float l = log2_approx(rho) + s.bias;
     return clampf(l, s.min_lod, s.max_lod);
+}
+
+// The derivatives the level of detail uses, per 2x2 pixel quad.
+// GL 1.5 defines lambda(x, y) from the partial derivatives of u, v, w at the
+// pixel (3.8.8); the fragment stage hands us the exact ones (SampleInput).
+// The conformance reference (llvmpipe), like graphics hardware, approximates
+// them by differences within each aligned 2x2 quad of pixels, one value for
+// the quad: d/dx = c(x0 + 1, y1) - c(x0, y1), d/dy = c(x0, y1) - c(x0, y0) for
+// the quad's pixels x0 = 2i, x0 + 1 and y0 = 2j, y1 = y0 + 1 (window
+// coordinates, y up; y1 is the top row of the quad on screen). On a receding
+// plane the difference is the derivative half a pixel away from the pixel
+// centre, shared by four pixels, so each level boundary sits up to a row
+// from where the exact derivative puts it, on even rows like the
+// reference's (the tex_mip_plane_* conformance streams show it). We take the
+// same differences when the lanes are the pixels of a block
+// (SampleInput::pixel_block) and all four lanes of the quad are computed
+// ([l0, l1), which the fragment routine sets to whole rows); elsewhere (a
+// quad cut by l0 or l1, callers sampling unrelated points) the given exact
+// derivatives. The coordinates of lanes outside the primitive are the
+// extrapolated plane equations, as the reference's helper pixels.
+// out[0..5] = ds/dx, ds/dy, dt/dx, dt/dy, dr/dx, dr/dy; coordinates 0 .. n - 1
+// (1D: s; 2D: s, t; 3D and cube maps: s, t, r), the others' derivatives 0.
+struct QuadDerivs {
+    alignas(32) float d[6][64];
+};
+inline void quad_derivatives(const SampleInput& in, int n, QuadDerivs& q) {
+    const float* c[3] = {in.s, in.t, in.r};
+    const float* dx[3] = {in.dsdx, in.dtdx, in.drdx};
+    const float* dy[3] = {in.dsdy, in.dtdy, in.drdy};
+    for (int k = 0; k < 3; ++k) {
+        float* ox = q.d[2 * k];
+        float* oy = q.d[2 * k + 1];
+        const bool have = k < n && dx[k] && dy[k];
+        for (int l = in.l0; l < in.l1; ++l) {
+            ox[l] = have ? dx[k][l] : 0.0f;
+            oy[l] = have ? dy[k][l] : 0.0f;
+        }
+        if (!have || !in.pixel_block || !c[k]) continue;
+        const float* v = c[k];
+        // Quad (i, j): lanes 16 j + 2 i (+1) (row y0) and 16 j + 8 + 2 i (+1) (row y1).
+        for (int j = 0; j < 4; ++j) {
+            const int lo = 16 * j, hi = lo + 8;
+            if (lo < in.l0 || hi + 8 > in.l1) continue;  // a row of the quad not computed
+            for (int i = 0; i < 4; ++i) {
+                const int a = hi + 2 * i;  // (x0, y1)
+                const float ddx = v[a + 1] - v[a];
+                const float ddy = v[a] - v[lo + 2 * i];
+                ox[a] = ox[a + 1] = ox[lo + 2 * i] = ox[lo + 2 * i + 1] = ddx;
+                oy[a] = oy[a + 1] = oy[lo + 2 * i] = oy[lo + 2 * i + 1] = ddy;
+            }
+        }
+    }
 }
 
 // *_MIPMAP_NEAREST (eq. 3.22 of 3.8.8): d = b for lambda <= 1/2, else

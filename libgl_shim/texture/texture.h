@@ -135,6 +135,13 @@ struct SampleInput {
     float unit_lod_bias = 0.0f;  // the texture unit's GL_TEXTURE_LOD_BIAS (glTexEnv GL_TEXTURE_FILTER_CONTROL)
     uint64_t mask = 0;
     int l0 = 0, l1 = 64;
+    // The lanes are the pixels of an 8x8 block at even window coordinates
+    // (lane 8r + k = pixel (bx + k, by + r)) and every lane of [l0, l1) holds
+    // the coordinates of its pixel, inside the primitive or not: the level of
+    // detail may then be taken per 2x2 quad from coordinate differences
+    // (sample_lod.h, quad_derivatives). false for callers that sample
+    // unrelated points: the given derivatives are used as they are.
+    bool pixel_block = true;
 };
 // Writes the filtered texture value, RGBA in [0,1] expanded per table 3.15
 // (see Image::texels; depth textures: the comparison result or the depth as

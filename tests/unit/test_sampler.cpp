@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "texture/sample_generic.h"
+#include "texture/sample_lod.h"
 #include "texture/texture.h"
 
 namespace {
@@ -72,9 +73,12 @@ TextureObject object(Target t, GLenum minf, GLenum magf, GLenum wrap = GL_REPEAT
 }
 
 // One call over 64 lanes, all live: lane l samples at (s[l], t[l], r[l]) with
-// the given derivatives (the same for every lane unless set per lane).
+// the given derivatives (the same for every lane unless set per lane). The
+// lanes are unrelated points (pixel_block false: the level of detail from the
+// given derivatives) unless a test lays them out as the pixels of a block.
 struct Call {
     alignas(32) float s[64] = {}, t[64] = {}, r[64] = {};
+    bool pixel_block = false;
     alignas(32) float dsdx[64] = {}, dsdy[64] = {}, dtdx[64] = {}, dtdy[64] = {}, drdx[64] = {}, drdy[64] = {};
     alignas(32) float out[4][64] = {};
     float unit_bias = 0.0f;
@@ -90,6 +94,7 @@ struct Call {
             in.dsdx = dsdx; in.dsdy = dsdy; in.dtdx = dtdx; in.dtdy = dtdy; in.drdx = drdx; in.drdy = drdy;
         }
         in.unit_lod_bias = unit_bias;
+        in.pixel_block = pixel_block;
         in.mask = ~uint64_t(0);
         in.l0 = 0;
         in.l1 = 64;
@@ -369,15 +374,114 @@ TEST(SamplerLod, MipmapLinearLevelsAndBlend) {
     }
 }
 
-TEST(SamplerLod, RhoIsTheLongerDerivativeVector) {
-    auto smp = make_sampler(chain_16(GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST));
-    Call c;  // d(u,v)/dx = (3, 4) texels: |.| = 5, lambda = log2 5 = 2.32 -> level 2
-    c.derivs(3.0f / 16, 0.5f / 16, 4.0f / 16, 0.5f / 16);
-    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 2, 2, 0, "x vector");
-    c.derivs(0.1f / 16, 1.2f / 16, 0.1f / 16, 1.6f / 16);  // |d/dy| = 2: lambda = 1 -> level 1
-    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 1, 1, 0, "y vector");
+// 3.8.8: rho is the largest absolute partial derivative of (u, v, w), the
+// lower bound max(m_u, m_v, m_w) the section allows (sample_lod.h, rho_of).
+// Hand-computed: lambda = log2(rho) exactly at powers of two.
+TEST(SamplerLod, RhoIsTheLargestPartialDerivative) {
+    // (du/dx, du/dy, dv/dx, dv/dy, dw/dx, dw/dy) in texels per pixel.
+    EXPECT_EQ(lod::rho_of(3, -4, 0.5f, 2, 0, 0), 4.0f);
+    EXPECT_EQ(lod::rho_of(2, 2, 2, 2, 0, 0), 2.0f);  // the vector lengths would give 2 sqrt 2
+    EXPECT_EQ(lod::rho_of(0.25f, -0.5f, 0, 0, 0, -8), 8.0f);
+    EXPECT_EQ(lod::rho_of(0, 0, 0, 0, 0, 0), 0.0f);
+    lod::LodSetup L;
+    L.min_lod = -1000;
+    L.max_lod = 1000;
+    for (int k = -6; k <= 12; ++k) EXPECT_EQ(lod::lambda_of(std::exp2(float(k)), L), float(k)) << k;
+    L.bias = 0.5f;
+    EXPECT_EQ(lod::lambda_of(lod::rho_of(3, -4, 0.5f, 2, 0, 0), L), 2.5f);
+    EXPECT_LT(lod::lambda_of(0.0f, L), -120.0f);  // rho = 0: far on the magnification side
+    L.min_lod = -2.0f;
+    EXPECT_EQ(lod::lambda_of(0.0f, L), -2.0f);  // ... clamped to MIN_LOD
+
+    // Through the sampler: MIPMAP_LINEAR shows lambda's fraction. d(u,v)/dx = (2, 2)
+    // texels: rho = 2, lambda = 1 exactly, level 1 alone (the vector length, 2.83,
+    // would blend levels 1 and 2 half and half).
+    auto smp = make_sampler(chain_16(GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST));
+    Call c;
+    c.derivs(2.0f / 16, 0, 2.0f / 16, 0);
+    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 1, 2, 0, "x: (2, 2)");
+    c.derivs(0.5f / 16, 1.0f / 16, -1.0f / 16, -4.0f / 16);  // |dv/dy| = 4: lambda 2
+    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 2, 3, 0, "y: dv/dy -4");
+    c.derivs(3.0f / 16, 0, 3.0f / 16, 0);  // rho = 3: lambda = log2 3 = 1.585 (our log2 within 6e-5)
+    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 1, 2, std::log2(3.0) - 1, "x: (3, 3)");
     c.derivs(0, 0, 0, 0);  // rho = 0: magnification
     expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 0, 0, 0, "zero");
+    // NEAREST_MIPMAP_NEAREST: rho = 2.75 (lambda 1.46) gives level 1; the vector
+    // (2.75, 2.75) is 3.89 long (lambda 1.96, level 2).
+    smp = make_sampler(chain_16(GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST));
+    c.derivs(2.75f / 16, 0, 2.75f / 16, 0);
+    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 1, 1, 0, "nearest: (2.75, 2.75)");
+    // 3D: w counts like u and v (dr/dy * depth = 8: lambda 3).
+    TextureObject o = object(Target::T3D, GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST);
+    for (int k = 0; k <= 4; ++k) {
+        const int n = 16 >> k;
+        o.levels[0][size_t(k)] = make_image(n, n, n, 0, [k](int, int, int) { return level_colour(k); }, Target::T3D);
+    }
+    smp = make_sampler(o);
+    ASSERT_TRUE(smp->complete);
+    c.derivs(1.0f / 16, 0, 0, 1.0f / 16, 0, 8.0f / 16);
+    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0.3f, &c), 3, 4, 0, "3d: dw/dy 8");
+}
+
+// The derivatives per 2x2 quad (sample_lod.h, quad_derivatives): lane
+// 8 r + k is pixel (k, r) of the block; the quad of pixels (2i, 2j) ..
+// (2i + 1, 2j + 1) takes d/dx = c(2i + 1, 2j + 1) - c(2i, 2j + 1) and
+// d/dy = c(2i, 2j + 1) - c(2i, 2j); quads cut by [l0, l1) and calls whose lanes
+// are not a block keep the given derivatives.
+TEST(SamplerLod, DerivativesPerQuad) {
+    alignas(32) float s[64], t[64], gx[64], gy[64];
+    for (int l = 0; l < 64; ++l) {
+        const int x = l & 7, y = l >> 3;
+        s[l] = float(x * x) / 64.0f;          // d/dx in row pair: (2i+1)^2 - (2i)^2 = 4i + 1
+        t[l] = float(y * y + 3 * x) / 64.0f;  // d/dy: 4j + 1; d/dx: 3
+        gx[l] = 100.0f + float(l);            // the "exact" derivatives: recognisable
+        gy[l] = -100.0f - float(l);
+    }
+    SampleInput in;
+    in.s = s;
+    in.t = t;
+    in.dsdx = gx;
+    in.dsdy = gy;
+    in.dtdx = gx;
+    in.dtdy = gy;
+    in.l0 = 8;  // rows 1 .. 6: the quads of rows 0/1 and 6/7 are cut
+    in.l1 = 56;
+    lod::QuadDerivs q;
+    lod::quad_derivatives(in, 2, q);
+    for (int l = 8; l < 56; ++l) {
+        const int x = l & 7, y = l >> 3, i = x / 2, j = y / 2;
+        const bool whole = j == 1 || j == 2;
+        EXPECT_EQ(q.d[0][l], whole ? float((2 * i + 1) * (2 * i + 1) - 4 * i * i) / 64.0f : gx[l]) << l;
+        EXPECT_EQ(q.d[1][l], whole ? 0.0f : gy[l]) << l;
+        EXPECT_EQ(q.d[2][l], whole ? 3.0f / 64.0f : gx[l]) << l;
+        EXPECT_EQ(q.d[3][l], whole ? float(4 * j + 1) / 64.0f : gy[l]) << l;
+        EXPECT_EQ(q.d[4][l], 0.0f);  // r: a 2D call has none
+        EXPECT_EQ(q.d[5][l], 0.0f);
+    }
+    in.pixel_block = false;  // unrelated points: the given derivatives
+    lod::quad_derivatives(in, 2, q);
+    for (int l = 8; l < 56; ++l) EXPECT_EQ(q.d[3][l], gy[l]) << l;
+
+    // Through the sampler: quad row j of a block whose t grows by 2^j / 16 from
+    // row 2j to 2j + 1 has rho = 2^j, lambda = j: both of its rows sample
+    // level j (NEAREST_MIPMAP_LINEAR: level j alone, weight 0 for j + 1), whatever
+    // the given derivatives say.
+    for (GLenum minf : {GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST_MIPMAP_NEAREST}) {
+        auto smp = make_sampler(chain_16(minf, GL_NEAREST));
+        Call c;
+        c.pixel_block = true;
+        c.derivs(0, 0, 0, 0);
+        for (int l = 0; l < 64; ++l) {
+            const int x = l & 7, y = l >> 3, j = y / 2;
+            c.s[l] = 0.25f + float(x) / 64.0f;  // ds/dx = 1/64: u = 1/4 texel a pixel
+            c.t[l] = 0.125f * float(j) + ((y & 1) ? std::exp2(float(j)) / 16.0f : 0.0f);
+        }
+        c.run(*smp);
+        for (int l = 0; l < 64; ++l) {
+            const int j = (l >> 3) / 2;
+            for (int k = 0; k < 4; ++k) EXPECT_NEAR(c.out[k][l], ch(level_colour(j), k), 1e-6f) << minf << " lane " << l;
+        }
+    }
 }
 
 // A 4x4 level 0 whose NEAREST and LINEAR results differ at (0.3, 0.3).
@@ -757,6 +861,7 @@ TEST(SamplerChoice, FastPathsMatchGenericBytes) {
                         for (int rep = 0; rep < 40; ++rep) {
                             Call c;
                             c.unit_bias = rep % 3 == 0 ? -0.7f : 0.0f;
+                            c.pixel_block = rep % 2 == 0;  // derivatives per quad from the coordinates
                             for (int l = 0; l < 64; ++l) {
                                 c.s[l] = coord(rng);
                                 c.t[l] = coord(rng);

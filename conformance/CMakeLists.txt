@@ -44,11 +44,12 @@ target_include_directories(gls_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gls_common PUBLIC PNG::PNG)
 
 add_library(gls_stream STATIC
-  replay/call_table.cpp replay/gl_enums.cpp replay/stream.cpp replay/glu_expand.cpp
+  replay/call_table.cpp replay/gl_enums.cpp replay/stream.cpp replay/glu_expand.cpp replay/glu_expand_mipmap.cpp
   ${GLS_GENERATED}/gl_enums.inc)
 target_include_directories(gls_stream PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/replay
   ${GLS_SHIM_DIR} ${GLS_GENERATED})
-target_link_libraries(gls_stream PUBLIC gls_common)
+# glu_core (glu_subset/): the mipmap builders the harness expansion runs.
+target_link_libraries(gls_stream PUBLIC gls_common glu_core)
 set_property(SOURCE replay/call_table.cpp replay/player.cpp APPEND PROPERTY OBJECT_DEPENDS ${GLS_SHIM_DIR}/api/gl_api.inc)
 
 # ---- tools (build/bin) ---------------------------------------------------------

@@ -36,6 +36,12 @@ bool GluLibrary::open(const std::string& path, std::string& error) {
     get(cylinder_, "gluCylinder");
     get(disk_, "gluDisk");
     get(partial_disk_, "gluPartialDisk");
+    get(build1d_, "gluBuild1DMipmaps");
+    get(build2d_, "gluBuild2DMipmaps");
+    get(build3d_, "gluBuild3DMipmaps");
+    get(build1d_levels_, "gluBuild1DMipmapLevels");
+    get(build2d_levels_, "gluBuild2DMipmapLevels");
+    get(build3d_levels_, "gluBuild3DMipmapLevels");
     if (!missing.empty()) {
         error = path + " lacks " + missing;
         return false;
@@ -75,6 +81,33 @@ void GluLibrary::gluDisk(GLdouble inner, GLdouble outer, GLint slices, GLint loo
 void GluLibrary::gluPartialDisk(GLdouble inner, GLdouble outer, GLint slices, GLint loops, GLdouble start,
                                 GLdouble sweep) {
     partial_disk_(quadric_, inner, outer, slices, loops, start, sweep);
+}
+
+void GluLibrary::gluBuild1DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLenum format, GLenum type,
+                                   const void* data) {
+    build1d_(target, internalFormat, width, format, type, data);
+}
+void GluLibrary::gluBuild2DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLenum format,
+                                   GLenum type, const void* data) {
+    build2d_(target, internalFormat, width, height, format, type, data);
+}
+void GluLibrary::gluBuild3DMipmaps(GLenum target, GLint internalFormat, GLsizei width, GLsizei height, GLsizei depth,
+                                   GLenum format, GLenum type, const void* data) {
+    build3d_(target, internalFormat, width, height, depth, format, type, data);
+}
+void GluLibrary::gluBuild1DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLenum format,
+                                        GLenum type, GLint level, GLint base, GLint max, const void* data) {
+    build1d_levels_(target, internalFormat, width, format, type, level, base, max, data);
+}
+void GluLibrary::gluBuild2DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                        GLenum format, GLenum type, GLint level, GLint base, GLint max,
+                                        const void* data) {
+    build2d_levels_(target, internalFormat, width, height, format, type, level, base, max, data);
+}
+void GluLibrary::gluBuild3DMipmapLevels(GLenum target, GLint internalFormat, GLsizei width, GLsizei height,
+                                        GLsizei depth, GLenum format, GLenum type, GLint level, GLint base,
+                                        GLint max, const void* data) {
+    build3d_levels_(target, internalFormat, width, height, depth, format, type, level, base, max, data);
 }
 
 }  // namespace glshim::conformance

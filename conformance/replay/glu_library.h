@@ -36,6 +36,12 @@ private:
     decltype(&::gluCylinder) cylinder_ = nullptr;
     decltype(&::gluDisk) disk_ = nullptr;
     decltype(&::gluPartialDisk) partial_disk_ = nullptr;
+    decltype(&::gluBuild1DMipmaps) build1d_ = nullptr;
+    decltype(&::gluBuild2DMipmaps) build2d_ = nullptr;
+    decltype(&::gluBuild3DMipmaps) build3d_ = nullptr;
+    decltype(&::gluBuild1DMipmapLevels) build1d_levels_ = nullptr;
+    decltype(&::gluBuild2DMipmapLevels) build2d_levels_ = nullptr;
+    decltype(&::gluBuild3DMipmapLevels) build3d_levels_ = nullptr;
 };
 
 }  // namespace glshim::conformance

@@ -27,7 +27,8 @@ if(TARGET GL)
     unit/test_vertex_features.cpp
     unit/test_invariance.cpp
     unit/test_pixel.cpp
-    unit/test_texture_api.cpp)
+    unit/test_texture_api.cpp
+    unit/test_texture_extensions.cpp)
   target_link_libraries(glshim_unit_foundation PRIVATE GL GTest::gtest GTest::gtest_main Threads::Threads
     ${CMAKE_DL_LIBS})
   target_compile_definitions(glshim_unit_foundation PRIVATE

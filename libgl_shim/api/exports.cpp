@@ -53,6 +53,55 @@ std::vector<Entry> build_table() {
     t.push_back({"glBlendColorEXT", reinterpret_cast<void*>(&::glBlendColor)});
     t.push_back({"glBlendEquationEXT", reinterpret_cast<void*>(&::glBlendEquation)});
     t.push_back({"glBlendFuncSeparateEXT", reinterpret_cast<void*>(&::glBlendFuncSeparate)});
+    // The texture extensions GL_EXTENSIONS names with entry points
+    // (GL_ARB_multitexture, GL_EXT_texture_object, GL_EXT_texture3D): their
+    // ARB / EXT names are the GL 1.1 / 1.2 / 1.3 core functions (the same
+    // enums and semantics), resolved through glXGetProcAddress /
+    // OSMesaGetProcAddress as the programs written for them do.
+#define GLSHIM_ALIAS(core, suffix) t.push_back({#core #suffix, reinterpret_cast<void*>(&::core)});
+    GLSHIM_ALIAS(glActiveTexture, ARB)
+    GLSHIM_ALIAS(glClientActiveTexture, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord1d, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord1dv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord1f, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord1fv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord1i, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord1iv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord1s, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord1sv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord2d, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord2dv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord2f, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord2fv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord2i, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord2iv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord2s, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord2sv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord3d, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord3dv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord3f, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord3fv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord3i, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord3iv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord3s, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord3sv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord4d, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord4dv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord4f, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord4fv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord4i, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord4iv, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord4s, ARB)
+    GLSHIM_ALIAS(glMultiTexCoord4sv, ARB)
+    GLSHIM_ALIAS(glGenTextures, EXT)
+    GLSHIM_ALIAS(glBindTexture, EXT)
+    GLSHIM_ALIAS(glDeleteTextures, EXT)
+    GLSHIM_ALIAS(glIsTexture, EXT)
+    GLSHIM_ALIAS(glAreTexturesResident, EXT)
+    GLSHIM_ALIAS(glPrioritizeTextures, EXT)
+    GLSHIM_ALIAS(glTexImage3D, EXT)
+    GLSHIM_ALIAS(glTexSubImage3D, EXT)
+#undef GLSHIM_ALIAS
     for (auto& e : extra_exports()) t.push_back({e.first, e.second});
     for (auto& e : glx_exports()) t.push_back({e.first, e.second});
     std::sort(t.begin(), t.end(), [](const Entry& a, const Entry& b) { return std::strcmp(a.name, b.name) < 0; });

@@ -38,7 +38,13 @@ constexpr int kMaxMiscEnables = 64;
 // glGetString(GL_VERSION) names only what is implemented (README: what works).
 inline constexpr const char kVersionString[] = "1.0 glshim 0.1";
 inline constexpr const char kExtensionsString[] =
-    "GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax GL_EXT_blend_subtract GL_WIN_phong_shading";
+    "GL_ARB_depth_texture GL_ARB_multitexture GL_ARB_shadow GL_ARB_texture_border_clamp GL_ARB_texture_cube_map "
+    "GL_ARB_texture_env_add GL_ARB_texture_env_combine GL_ARB_texture_env_crossbar GL_ARB_texture_env_dot3 "
+    "GL_ARB_texture_mirrored_repeat GL_EXT_bgra GL_EXT_blend_color GL_EXT_blend_func_separate GL_EXT_blend_minmax "
+    "GL_EXT_blend_subtract GL_EXT_packed_pixels GL_EXT_texture3D GL_EXT_texture_cube_map GL_EXT_texture_edge_clamp "
+    "GL_EXT_texture_env_add GL_EXT_texture_env_combine GL_EXT_texture_lod_bias GL_EXT_texture_object "
+    "GL_IBM_texture_mirrored_repeat GL_SGIS_generate_mipmap GL_SGIS_texture_edge_clamp GL_SGIS_texture_lod "
+    "GL_WIN_phong_shading";
 
 // A matrix stack (2.11.2). top() is the current matrix.
 struct MatrixStack {

@@ -164,6 +164,9 @@ inline v8f vlog2_approx(v8f x) {
     return e + p;
 }
 
+// lod::absf: x < 0 ? -x : x (NaN stays NaN).
+inline v8f vabs(v8f x) { return x < 0.0f ? -x : x; }
+
 // ------------------------------------------------------------------ the texture environment (table 3.22)
 
 // What stage_env does to the RGB and to the alpha for a mode and base format.
@@ -218,10 +221,15 @@ inline void apply_env(const EnvOps& e, const v8f tx[4], v8f col[4]) {
 
 // ------------------------------------------------------------------ the routine
 
-// Kind: 1 NEAREST, 2 LINEAR (one level), 3 LINEAR_MIPMAP_LINEAR.
+// Kind: 1 NEAREST, 2 LINEAR (one level); mipmapped (the filter inside a level
+// the magnification filter's): 3 LINEAR_MIPMAP_LINEAR, 4 LINEAR_MIPMAP_NEAREST,
+// 5 NEAREST_MIPMAP_NEAREST, 6 NEAREST_MIPMAP_LINEAR.
 template <int Depth /*0 off, 1 less, 2 lequal*/, bool ZW, int Kind>
 void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& tally) {
-    constexpr bool Mip = Kind == 3;
+    constexpr bool Mip = Kind >= 3;
+    constexpr bool Lin = Kind == 2 || Kind == 3 || Kind == 4;  // LINEAR inside a level
+    constexpr bool MipLin = Kind == 3 || Kind == 6;            // two levels blended
+    (void)Lin, (void)MipLin;
     const FragmentKey& key = p.routine->key;
     const uint64_t mask = b.mask;
     tally.tested += popcount64(mask);
@@ -286,189 +294,260 @@ void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& 
     const size_t width = size_t(t.width);
     const int ncols = b.ncols, bx = b.bx, by = b.by, oy = p.oy;
     const bool full = ncols == 8;
-    for (int r = 0; r < 8; ++r) {
-        uint32_t rm = uint32_t((mask >> (8 * r)) & 0xFFu);
-        if (!rm) continue;
-        const float fy = float(by - oy + r);
-        const size_t off = size_t(by + r) * width + size_t(bx);
-        if constexpr (Depth != 0) {
-            uint32_t* zrow = depth_base + off;
-            v8u zold = {};
-            if (full) std::memcpy(&zold, zrow, sizeof(zold));
-            else for (int k = 0; k < ncols; ++k) zold[k] = zrow[k];
-            const v8i z = depth_row(za + zdy * fy, zdx, fx, z0);
-            const v8i st = (v8i)(zold & kDepthMax);
-            const v8i pass = Depth == 1 ? (v8i)(z < st) : (v8i)(z <= st);
-            rm &= bits8(pass);
-            if (!rm) continue;
-            if constexpr (ZW) {
-                const v8u zw = (zold & ~kDepthMax) | (v8u)z;
-                if (rm == 0xFFu && full) {
-                    std::memcpy(zrow, &zw, sizeof(zw));
-                } else {
-                    for (uint32_t m = rm; m; m &= m - 1) {
-                        const int k = __builtin_ctz(m);
-                        zrow[k] = zw[k];
+    // The rows the composed routine computes (run_stages: [l0, l1) of the
+    // block's mask at entry); a 2x2 quad takes its level of detail from
+    // coordinate differences only when both its rows are among them
+    // (lod::quad_derivatives).
+    const int row_lo = mask ? __builtin_ctzll(mask) >> 3 : 8;
+    const int row_hi = mask ? (63 - __builtin_clzll(mask)) >> 3 : -1;
+    // Row pairs (2j, 2j + 1): the 2x2 quads of the level of detail.
+    for (int r0 = 0; r0 < 8; r0 += 2) {
+        uint32_t rms[2];
+        for (int h = 0; h < 2; ++h) {
+            const int r = r0 + h;
+            uint32_t rm = uint32_t((mask >> (8 * r)) & 0xFFu);
+            if (rm && Depth != 0) {
+                const float fy = float(by - oy + r);
+                uint32_t* zrow = depth_base + size_t(by + r) * width + size_t(bx);
+                v8u zold = {};
+                if (full) std::memcpy(&zold, zrow, sizeof(zold));
+                else for (int k = 0; k < ncols; ++k) zold[k] = zrow[k];
+                const v8i z = depth_row(za + zdy * fy, zdx, fx, z0);
+                const v8i st = (v8i)(zold & kDepthMax);
+                const v8i pass = Depth == 1 ? (v8i)(z < st) : (v8i)(z <= st);
+                rm &= bits8(pass);
+                if (rm && ZW) {
+                    const v8u zw = (zold & ~kDepthMax) | (v8u)z;
+                    if (rm == 0xFFu && full) {
+                        std::memcpy(zrow, &zw, sizeof(zw));
+                    } else {
+                        for (uint32_t m = rm; m; m &= m - 1) {
+                            const int k = __builtin_ctz(m);
+                            zrow[k] = zw[k];
+                        }
                     }
                 }
             }
+            rms[h] = rm;
         }
-        // stage_bary: the barycentric weights (perspective-correct or linear).
-        v8f p1, p2, inv = {};
-        {
-            const float sr = sa + sdy * fy, q1r = q1a + q1dy * fy, q2r = q2a + q2dy * fy;
-            if (persp || (Mip && tex_proj)) inv = splat(1.0f) / (splat(sr) + splat(sdx) * fx);
-            if (persp) {
-                p1 = (splat(q1r) + splat(q1dx) * fx) * inv;
-                p2 = (splat(q2r) + splat(q2dx) * fx) * inv;
-            } else {
-                p1 = splat(q1r) + splat(q1dx) * fx;
-                p2 = splat(q2r) + splat(q2dx) * fx;
-            }
-        }
-        // stage_color_flat / stage_color_smooth.
-        v8f col[4];
-        for (int c = 0; c < 4; ++c) {
-            if (!smooth) col[c] = splat(cv0[c]);
-            else if (p.affine) col[c] = splat(cpl[c].a + cpl[c].dy * fy) + splat(cpl[c].dx) * fx;
-            else col[c] = (splat(cv0[c]) + p1 * cd1[c]) + p2 * cd2[c];
-        }
-        // stage_texture: s, t (and q), divided by q; derivatives for mipmaps.
-        v8f tc[2], q = {};
-        v8f dx[2] = {}, dy[2] = {}, dqx = {}, dqy = {};
-        v8f dp1x = {}, dp1y = {}, dp2x = {}, dp2y = {};
-        if constexpr (Mip) {
-            if (tex_proj) {
-                dp1x = (splat(q1dx) - p1 * sdx) * inv;
-                dp1y = (splat(q1dy) - p1 * sdy) * inv;
-                dp2x = (splat(q2dx) - p2 * sdx) * inv;
-                dp2y = (splat(q2dy) - p2 * sdy) * inv;
-            } else {
-                dp1x = splat(q1dx);
-                dp1y = splat(q1dy);
-                dp2x = splat(q2dx);
-                dp2y = splat(q2dy);
-            }
-        }
-        for (int k = 0; k < 2; ++k) {
-            tc[k] = (splat(tv0[k]) + p1 * td1[k]) + p2 * td2[k];
-            if constexpr (Mip) {
-                dx[k] = td1[k] * dp1x + td2[k] * dp2x;
-                dy[k] = td1[k] * dp1y + td2[k] * dp2y;
-            }
-        }
-        if (!q_one) {
-            q = (splat(tv0[3]) + p1 * td1[3]) + p2 * td2[3];
-            if constexpr (Mip) {
-                dqx = td1[3] * dp1x + td2[3] * dp2x;
-                dqy = td1[3] * dp1y + td2[3] * dp2y;
-            }
-            const v8f iq = splat(1.0f) / q;
-            for (int k = 0; k < 2; ++k) {
-                const v8f u = tc[k] * iq;
-                if constexpr (Mip) {
-                    dx[k] = (dx[k] - u * dqx) * iq;
-                    dy[k] = (dy[k] - u * dqy) * iq;
+        if (!(rms[0] | rms[1])) continue;
+        // Per row: the barycentric weights, the colour, the coordinates.
+        v8f P1[2], P2[2], COL[2][4], TC[2][2], DX[2][2] = {}, DY[2][2] = {};
+        for (int h = 0; h < 2; ++h) {
+            // Mipmaps need the quad's other row too (when it is computed).
+            if (!rms[h] && !(Mip && rms[h ^ 1])) continue;
+            const int r = r0 + h;
+            const float fy = float(by - oy + r);
+            // stage_bary: the barycentric weights (perspective-correct or linear).
+            v8f p1, p2, inv = {};
+            {
+                const float sr = sa + sdy * fy, q1r = q1a + q1dy * fy, q2r = q2a + q2dy * fy;
+                if (persp || (Mip && tex_proj)) inv = splat(1.0f) / (splat(sr) + splat(sdx) * fx);
+                if (persp) {
+                    p1 = (splat(q1r) + splat(q1dx) * fx) * inv;
+                    p2 = (splat(q2r) + splat(q2dx) * fx) * inv;
+                } else {
+                    p1 = splat(q1r) + splat(q1dx) * fx;
+                    p2 = splat(q2r) + splat(q2dx) * fx;
                 }
-                tc[k] = u;
+            }
+            P1[h] = p1;
+            P2[h] = p2;
+            // stage_color_flat / stage_color_smooth.
+            for (int c = 0; c < 4; ++c) {
+                if (!smooth) COL[h][c] = splat(cv0[c]);
+                else if (p.affine) COL[h][c] = splat(cpl[c].a + cpl[c].dy * fy) + splat(cpl[c].dx) * fx;
+                else COL[h][c] = (splat(cv0[c]) + p1 * cd1[c]) + p2 * cd2[c];
+            }
+            // stage_texture: s, t (and q), divided by q; derivatives for mipmaps.
+            v8f* tc = TC[h];
+            v8f* dx = DX[h];
+            v8f* dy = DY[h];
+            v8f dqx = {}, dqy = {};
+            v8f dp1x = {}, dp1y = {}, dp2x = {}, dp2y = {};
+            if constexpr (Mip) {
+                if (tex_proj) {
+                    dp1x = (splat(q1dx) - p1 * sdx) * inv;
+                    dp1y = (splat(q1dy) - p1 * sdy) * inv;
+                    dp2x = (splat(q2dx) - p2 * sdx) * inv;
+                    dp2y = (splat(q2dy) - p2 * sdy) * inv;
+                } else {
+                    dp1x = splat(q1dx);
+                    dp1y = splat(q1dy);
+                    dp2x = splat(q2dx);
+                    dp2y = splat(q2dy);
+                }
+            }
+            for (int k = 0; k < 2; ++k) {
+                tc[k] = (splat(tv0[k]) + p1 * td1[k]) + p2 * td2[k];
+                if constexpr (Mip) {
+                    dx[k] = td1[k] * dp1x + td2[k] * dp2x;
+                    dy[k] = td1[k] * dp1y + td2[k] * dp2y;
+                }
+            }
+            if (!q_one) {
+                const v8f q = (splat(tv0[3]) + p1 * td1[3]) + p2 * td2[3];
+                if constexpr (Mip) {
+                    dqx = td1[3] * dp1x + td2[3] * dp2x;
+                    dqy = td1[3] * dp1y + td2[3] * dp2y;
+                }
+                const v8f iq = splat(1.0f) / q;
+                for (int k = 0; k < 2; ++k) {
+                    const v8f u = tc[k] * iq;
+                    if constexpr (Mip) {
+                        dx[k] = (dx[k] - u * dqx) * iq;
+                        dy[k] = (dy[k] - u * dqy) * iq;
+                    }
+                    tc[k] = u;
+                }
             }
         }
-        // The sample function.
-        v8f tx[4];
-        if constexpr (Kind == 1) {
-            const v8i i = nearest_index(tc[0] * lb.fw, ax0);
-            const v8i j = nearest_index(tc[1] * lb.fh, ay0);
-            const v8u w = gather(tex0, (j << sh0) + i);
-            for (int c = 0; c < 4; ++c) tx[c] = chan8(w, c) * kTex1_255;
-        } else if constexpr (Kind == 2) {
-            v8i i0, i1, j0, j1;
-            v8f al, be;
-            linear_index(tc[0] * lb.fw, ax0, i0, i1, al);
-            linear_index(tc[1] * lb.fh, ay0, j0, j1, be);
-            v8u t00, t10, t01, t11;
-            if (!span_fetch(tex0, lb.w, lb.w, i0, i1, j0, j1, t00, t10, t01, t11)) {
-                const v8i r0 = j0 << sh0, r1 = j1 << sh0;
-                t00 = gather(tex0, r0 + i0);
-                t10 = gather(tex0, r0 + i1);
-                t01 = gather(tex0, r1 + i0);
-                t11 = gather(tex0, r1 + i1);
+        if constexpr (Mip) {
+            // lod::quad_derivatives: d/dx = c(x0 + 1, y1) - c(x0, y1),
+            // d/dy = c(x0, y1) - c(x0, y0) for all four pixels of each quad.
+            if (r0 >= row_lo && r0 + 1 <= row_hi) {
+                for (int k = 0; k < 2; ++k) {
+                    const v8f up = TC[1][k], down = TC[0][k];
+                    const v8f a = __builtin_shufflevector(up, up, 0, 0, 2, 2, 4, 4, 6, 6);
+                    const v8f a1 = __builtin_shufflevector(up, up, 1, 1, 3, 3, 5, 5, 7, 7);
+                    const v8f d0 = __builtin_shufflevector(down, down, 0, 0, 2, 2, 4, 4, 6, 6);
+                    DX[0][k] = DX[1][k] = a1 - a;
+                    DY[0][k] = DY[1][k] = a - d0;
+                }
             }
-            v8f v[4];
-            bilinear8(t00, t10, t01, t11, weight8v(al), be, v);
-            for (int c = 0; c < 4; ++c) tx[c] = v[c] * kTex1_65280;
-        } else {
-            // sample_mip pass 1: rho^2, lambda, the two levels and frac(lambda).
-            const v8f ux = dx[0] * lb.fw, vx = dx[1] * lb.fh;
-            const v8f uy = dy[0] * lb.fw, vy = dy[1] * lb.fh;
-            v8f rx2 = ux * ux, ry2 = uy * uy;
-            rx2 = rx2 + vx * vx;
-            ry2 = ry2 + vy * vy;
-            const v8f rho2 = vmax(rx2, ry2);  // rx2 > ry2 ? rx2 : ry2
-            v8f lambda = splat(0.5f) * vlog2_approx(rho2) + lod_bias;
-            lambda = vmin(vmax(lambda, splat(min_lod)), splat(max_lod));
-            const v8f l = vmin(vmax(lambda, splat(0.0f)), splat(64.0f));
-            const v8i top = (v8i)(l >= float(nlev));
-            const v8f fl = vfloor(l);
-            const v8i fli = __builtin_convertvector(fl, v8i);
-            const v8i lev[2] = {top ? v8i{} + nlev : fli, top ? v8i{} + nlev : fli + 1};
-            const v8f fr = top ? splat(0.0f) : l - fl;
-            // Passes 2-4 for each level: addresses, texels, LINEAR.
-            v8f lv[2][4];
-            for (int s = 0; s < 2; ++s) {
-                const v8f scale = (v8f)((127 - lev[s]) << 23);  // 2^-k
-                const v8f fw = vmax(splat(lb.fw) * scale, splat(1.0f));
-                const v8f fh = vmax(splat(lb.fh) * scale, splat(1.0f));
-                const v8i w = __builtin_convertvector(fw, v8i), h = __builtin_convertvector(fh, v8i);
-                const AxisV ax = axis_of(smp.fast_edge_s, w, fw), ay = axis_of(smp.fast_edge_t, h, fh);
+        }
+        for (int h = 0; h < 2; ++h) {
+            const uint32_t rm = rms[h];
+            if (!rm) continue;
+            const v8f p1 = P1[h], p2 = P2[h];
+            v8f* col = COL[h];
+            const v8f* tc = TC[h];
+            const v8f* dx = DX[h];
+            const v8f* dy = DY[h];
+            (void)dx, (void)dy;
+            const size_t off = size_t(by + r0 + h) * width + size_t(bx);
+            // The sample function.
+            v8f tx[4];
+            if constexpr (Kind == 1) {
+                const v8i i = nearest_index(tc[0] * lb.fw, ax0);
+                const v8i j = nearest_index(tc[1] * lb.fh, ay0);
+                const v8u w = gather(tex0, (j << sh0) + i);
+                for (int c = 0; c < 4; ++c) tx[c] = chan8(w, c) * kTex1_255;
+            } else if constexpr (Kind == 2) {
                 v8i i0, i1, j0, j1;
                 v8f al, be;
-                linear_index(tc[0] * fw, ax, i0, i1, al);
-                linear_index(tc[1] * fh, ay, j0, j1, be);
-                const v8i r0 = j0 * w, r1 = j1 * w;
-                const v8i a00 = r0 + i0, a10 = r0 + i1, a01 = r1 + i0, a11 = r1 + i1;
+                linear_index(tc[0] * lb.fw, ax0, i0, i1, al);
+                linear_index(tc[1] * lb.fh, ay0, j0, j1, be);
                 v8u t00, t10, t01, t11;
-                const int k0 = lev[s][0];
-                const bool one_level = bits8((v8i)(lev[s] == k0)) == 0xFFu;
-                if (!one_level || !span_fetch(lev_ptr[k0], w[0], w[0], i0, i1, j0, j1, t00, t10, t01, t11)) {
-                    for (int k = 0; k < 8; ++k) {
-                        const uint32_t* tp = lev_ptr[lev[s][k]];
-                        t00[k] = tp[a00[k]];
-                        t10[k] = tp[a10[k]];
-                        t01[k] = tp[a01[k]];
-                        t11[k] = tp[a11[k]];
-                    }
+                if (!span_fetch(tex0, lb.w, lb.w, i0, i1, j0, j1, t00, t10, t01, t11)) {
+                    const v8i r0 = j0 << sh0, r1 = j1 << sh0;
+                    t00 = gather(tex0, r0 + i0);
+                    t10 = gather(tex0, r0 + i1);
+                    t01 = gather(tex0, r1 + i0);
+                    t11 = gather(tex0, r1 + i1);
                 }
-                bilinear8(t00, t10, t01, t11, weight8v(al), be, lv[s]);
+                v8f v[4];
+                bilinear8(t00, t10, t01, t11, weight8v(al), be, v);
+                for (int c = 0; c < 4; ++c) tx[c] = v[c] * kTex1_65280;
+            } else {
+                // sample_mip pass 1: rho (lod::rho_of, the largest absolute
+                // partial derivative), lambda (lod::lambda_of), the level(s).
+                const v8f ux = dx[0] * lb.fw, vx = dx[1] * lb.fh;
+                const v8f uy = dy[0] * lb.fw, vy = dy[1] * lb.fh;
+                const v8f mu = vmax(vabs(ux), vabs(uy)), mv = vmax(vabs(vx), vabs(vy));
+                const v8f rho = vmax(vmax(mu, mv), splat(0.0f));
+                v8f lambda = vlog2_approx(rho) + lod_bias;
+                lambda = vmin(vmax(lambda, splat(min_lod)), splat(max_lod));
+                v8i lev[2];
+                v8f fr;
+                if constexpr (MipLin) {  // lod::levels_linear
+                    const v8f l = vmin(vmax(lambda, splat(0.0f)), splat(64.0f));
+                    const v8i top = (v8i)(l >= float(nlev));
+                    const v8f fl = vfloor(l);
+                    const v8i fli = __builtin_convertvector(fl, v8i);
+                    lev[0] = top ? v8i{} + nlev : fli;
+                    lev[1] = top ? v8i{} + nlev : fli + 1;
+                    fr = top ? splat(0.0f) : l - fl;
+                } else {  // lod::level_nearest: ceil(lambda + 1/2) - 1 in [0, nlev]
+                    const v8f l = vmin(vmax(lambda, splat(-1.0f)), splat(64.0f)) + 0.5f;
+                    v8i k = -__builtin_convertvector(vfloor(-l), v8i) - 1;
+                    k = k < 0 ? v8i{} : k;
+                    lev[0] = lev[1] = k > nlev ? v8i{} + nlev : k;
+                    fr = splat(0.0f);
+                }
+                // Passes 2-4 for each level: addresses, texels, the filter inside the level.
+                constexpr int NL = MipLin ? 2 : 1;
+                v8f lv[2][4];
+                for (int s = 0; s < NL; ++s) {
+                    const v8f scale = (v8f)((127 - lev[s]) << 23);  // 2^-k
+                    const v8f fw = vmax(splat(lb.fw) * scale, splat(1.0f));
+                    const v8f fh = vmax(splat(lb.fh) * scale, splat(1.0f));
+                    const v8i w = __builtin_convertvector(fw, v8i), h = __builtin_convertvector(fh, v8i);
+                    const AxisV ax = axis_of(smp.fast_edge_s, w, fw), ay = axis_of(smp.fast_edge_t, h, fh);
+                    if constexpr (!Lin) {
+                        const v8i i = nearest_index(tc[0] * fw, ax);
+                        const v8i j = nearest_index(tc[1] * fh, ay);
+                        const v8i a = j * w + i;
+                        v8u word;
+                        for (int k = 0; k < 8; ++k) word[k] = lev_ptr[lev[s][k]][a[k]];
+                        for (int c = 0; c < 4; ++c) lv[s][c] = chan8(word, c);
+                        continue;
+                    }
+                    v8i i0, i1, j0, j1;
+                    v8f al, be;
+                    linear_index(tc[0] * fw, ax, i0, i1, al);
+                    linear_index(tc[1] * fh, ay, j0, j1, be);
+                    const v8i r0 = j0 * w, r1 = j1 * w;
+                    const v8i a00 = r0 + i0, a10 = r0 + i1, a01 = r1 + i0, a11 = r1 + i1;
+                    v8u t00, t10, t01, t11;
+                    const int k0 = lev[s][0];
+                    const bool one_level = bits8((v8i)(lev[s] == k0)) == 0xFFu;
+                    if (!one_level || !span_fetch(lev_ptr[k0], w[0], w[0], i0, i1, j0, j1, t00, t10, t01, t11)) {
+                        for (int k = 0; k < 8; ++k) {
+                            const uint32_t* tp = lev_ptr[lev[s][k]];
+                            t00[k] = tp[a00[k]];
+                            t10[k] = tp[a10[k]];
+                            t01[k] = tp[a01[k]];
+                            t11[k] = tp[a11[k]];
+                        }
+                    }
+                    bilinear8(t00, t10, t01, t11, weight8v(al), be, lv[s]);
+                }
+                // 3.8.8: (1 - frac(lambda)) tau1 + frac(lambda) tau2, then the scale
+                // (LINEAR: 0 .. 255 * 256, NEAREST: the texel bytes).
+                constexpr float kScale = Lin ? kTex1_65280 : kTex1_255;
+                for (int c = 0; c < 4; ++c) {
+                    if constexpr (MipLin) tx[c] = (lv[0][c] + fr * (lv[1][c] - lv[0][c])) * kScale;
+                    else tx[c] = lv[0][c] * kScale;
+                }
             }
-            // 3.8.8: (1 - frac(lambda)) tau1 + frac(lambda) tau2, then the scale.
-            for (int c = 0; c < 4; ++c) tx[c] = (lv[0][c] + fr * (lv[1][c] - lv[0][c])) * kTex1_65280;
-        }
-        apply_env(env, tx, col);
-        if (fog) {
-            const v8f f = clamp01v((splat(fog_e) - ((splat(fv0) + p1 * fd1) + p2 * fd2)) * fog_sc);
-            for (int c = 0; c < 3; ++c) col[c] = f * col[c] + (splat(1.0f) - f) * fog_c[c];
-        }
-        uint32_t* crow = color_base + off;
-        if (blend) {
-            v8u dw = {};
-            if (full) std::memcpy(&dw, crow, sizeof(dw));
-            else for (int k = 0; k < ncols; ++k) dw[k] = crow[k];
-            const v8f a = clamp01v(col[3]);
-            for (int c = 0; c < 4; ++c) {
-                const v8f d = __builtin_convertvector((v8i)((dw >> (8 * c)) & 0xFFu), v8f) / 255.0f;
-                col[c] = clamp01v(clamp01v(col[c]) * a + d * (splat(1.0f) - a));
+            apply_env(env, tx, col);
+            if (fog) {
+                const v8f f = clamp01v((splat(fog_e) - ((splat(fv0) + p1 * fd1) + p2 * fd2)) * fog_sc);
+                for (int c = 0; c < 3; ++c) col[c] = f * col[c] + (splat(1.0f) - f) * fog_c[c];
             }
-        }
-        const v8u w = pack_row(col[0], col[1], col[2], col[3]);
-        if (rm == 0xFFu && full) {
-            std::memcpy(crow, &w, sizeof(w));
-        } else {
-            for (uint32_t m = rm; m; m &= m - 1) {
-                const int k = __builtin_ctz(m);
-                crow[k] = w[k];
+            uint32_t* crow = color_base + off;
+            if (blend) {
+                v8u dw = {};
+                if (full) std::memcpy(&dw, crow, sizeof(dw));
+                else for (int k = 0; k < ncols; ++k) dw[k] = crow[k];
+                const v8f a = clamp01v(col[3]);
+                for (int c = 0; c < 4; ++c) {
+                    const v8f d = __builtin_convertvector((v8i)((dw >> (8 * c)) & 0xFFu), v8f) / 255.0f;
+                    col[c] = clamp01v(clamp01v(col[c]) * a + d * (splat(1.0f) - a));
+                }
             }
+            const v8u w = pack_row(col[0], col[1], col[2], col[3]);
+            if (rm == 0xFFu && full) {
+                std::memcpy(crow, &w, sizeof(w));
+            } else {
+                for (uint32_t m = rm; m; m &= m - 1) {
+                    const int k = __builtin_ctz(m);
+                    crow[k] = w[k];
+                }
+            }
+            passed |= uint64_t(rm) << (8 * (r0 + h));
         }
-        passed |= uint64_t(rm) << (8 * r);
     }
     b.mask = passed;
     tally.passed += popcount64(passed);
@@ -485,6 +564,9 @@ void fused_tex_entry(const Prim& p, const Target& t, FragBlock& b, raster::FragT
         if (kind == K::Nearest) return fused_tex<Depth, ZW, 1>(p, t, b, tally);
     } else {
         if (kind == K::LinearMipLinear) return fused_tex<Depth, ZW, 3>(p, t, b, tally);
+        if (kind == K::LinearMipNearest) return fused_tex<Depth, ZW, 4>(p, t, b, tally);
+        if (kind == K::NearestMipNearest) return fused_tex<Depth, ZW, 5>(p, t, b, tally);
+        if (kind == K::NearestMipLinear) return fused_tex<Depth, ZW, 6>(p, t, b, tally);
     }
     const uint64_t before = tally.tested;
     run_stages(p, t, b, tally);

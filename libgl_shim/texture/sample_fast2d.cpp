@@ -356,12 +356,12 @@ SampleFn choose_fast_2d(Sampler& smp) {
     }
     const bool mip_linear = lod::min_is_mip_linear(P.min_filter);
     using K = Sampler::FastKind;
-    // Mipmapped kinds are not advertised to the fused routines for now: their
-    // row code (fragment/fused_texture_impl.h) still has the former level of
-    // detail (exact per-pixel derivatives, rho from the vector lengths), not
-    // sample_lod.h's (quad differences, rho_of), so they run the composed
-    // stages, which call this sampler, and give its bytes.
-    smp.fast_kind = !mipmapped ? (linear ? K::Linear : K::Nearest) : K::None;
+    // The fused textured routines (fragment/fused_texture_impl.h) have row
+    // code for every kind, with sample_lod.h's level of detail (quad
+    // differences, rho_of) for the mipmapped ones.
+    smp.fast_kind = !mipmapped ? (linear ? K::Linear : K::Nearest)
+                    : mip_linear ? (linear ? K::LinearMipLinear : K::NearestMipLinear)
+                                 : (linear ? K::LinearMipNearest : K::NearestMipNearest);
     smp.fast_edge_s = ws == wrap::ClampToEdge;
     smp.fast_edge_t = wt == wrap::ClampToEdge;
     return ws == wrap::Repeat ? pick_t<wrap::Repeat>(wt, mipmapped, linear, mip_linear)

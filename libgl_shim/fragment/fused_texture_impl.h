@@ -306,27 +306,10 @@ void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& 
         for (int h = 0; h < 2; ++h) {
             const int r = r0 + h;
             uint32_t rm = uint32_t((mask >> (8 * r)) & 0xFFu);
-            if (rm && Depth != 0) {
-                const float fy = float(by - oy + r);
-                uint32_t* zrow = depth_base + size_t(by + r) * width + size_t(bx);
-                v8u zold = {};
-                if (full) std::memcpy(&zold, zrow, sizeof(zold));
-                else for (int k = 0; k < ncols; ++k) zold[k] = zrow[k];
-                const v8i z = depth_row(za + zdy * fy, zdx, fx, z0);
-                const v8i st = (v8i)(zold & kDepthMax);
-                const v8i pass = Depth == 1 ? (v8i)(z < st) : (v8i)(z <= st);
-                rm &= bits8(pass);
-                if (rm && ZW) {
-                    const v8u zw = (zold & ~kDepthMax) | (v8u)z;
-                    if (rm == 0xFFu && full) {
-                        std::memcpy(zrow, &zw, sizeof(zw));
-                    } else {
-                        for (uint32_t m = rm; m; m &= m - 1) {
-                            const int k = __builtin_ctz(m);
-                            zrow[k] = zw[k];
-                        }
-                    }
-                }
+            if constexpr (Depth != 0) {
+                if (rm)
+                    rm = depth_test_row<Depth, ZW>(depth_base + size_t(by + r) * width + size_t(bx), rm, full, ncols,
+                                                   za + zdy * float(by - oy + r), zdx, fx, z0);
             }
             rms[h] = rm;
         }
@@ -522,30 +505,10 @@ void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& 
                 }
             }
             apply_env(env, tx, col);
-            if (fog) {
-                const v8f f = clamp01v((splat(fog_e) - ((splat(fv0) + p1 * fd1) + p2 * fd2)) * fog_sc);
-                for (int c = 0; c < 3; ++c) col[c] = f * col[c] + (splat(1.0f) - f) * fog_c[c];
-            }
+            if (fog) fog_row(col, (splat(fv0) + p1 * fd1) + p2 * fd2, fog_e, fog_sc, fog_c);
             uint32_t* crow = color_base + off;
-            if (blend) {
-                v8u dw = {};
-                if (full) std::memcpy(&dw, crow, sizeof(dw));
-                else for (int k = 0; k < ncols; ++k) dw[k] = crow[k];
-                const v8f a = clamp01v(col[3]);
-                for (int c = 0; c < 4; ++c) {
-                    const v8f d = __builtin_convertvector((v8i)((dw >> (8 * c)) & 0xFFu), v8f) / 255.0f;
-                    col[c] = clamp01v(clamp01v(col[c]) * a + d * (splat(1.0f) - a));
-                }
-            }
-            const v8u w = pack_row(col[0], col[1], col[2], col[3]);
-            if (rm == 0xFFu && full) {
-                std::memcpy(crow, &w, sizeof(w));
-            } else {
-                for (uint32_t m = rm; m; m &= m - 1) {
-                    const int k = __builtin_ctz(m);
-                    crow[k] = w[k];
-                }
-            }
+            if (blend) blend_row(col, crow, full, ncols);
+            store_row(crow, pack_row(col[0], col[1], col[2], col[3]), rm, full);
             passed |= uint64_t(rm) << (8 * (r0 + h));
         }
     }

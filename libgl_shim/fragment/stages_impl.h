@@ -962,6 +962,56 @@ void stage_write(const Prim& p, const Target& t, FragBlock& b) {
 // blend and per-fragment linear fog, colour written unmasked. Row by row,
 // only rows with live fragments, every formula exactly the composed stages'
 // (the same bytes as the composed routine of the same key).
+// Row pieces shared by the fused routines (fused_fill here, fused_tex in
+// fused_texture_impl.h), each the composed stage's formula on 8 lanes.
+
+// Masked store of a row's words (lanes of rm; a whole row at once when all 8 are live).
+inline void store_row(uint32_t* row, v8u w, uint32_t rm, bool full) {
+    if (rm == 0xFFu && full) {
+        std::memcpy(row, &w, sizeof(w));
+    } else {
+        for (uint32_t m = rm; m; m &= m - 1) {
+            const int k = __builtin_ctz(m);
+            row[k] = w[k];
+        }
+    }
+}
+
+// stage_depth_interp + stage_stencil_depth<false, LESS or LEQUAL, ZW> of one
+// row: the lanes of rm that pass, their depth written when ZW.
+template <int Depth /*1 less, 2 lequal*/, bool ZW>
+inline uint32_t depth_test_row(uint32_t* zrow, uint32_t rm, bool full, int ncols, float zrow_a, float zdx, v8f fx,
+                               int32_t z0) {
+    v8u zold = {};
+    if (full) std::memcpy(&zold, zrow, sizeof(zold));
+    else for (int k = 0; k < ncols; ++k) zold[k] = zrow[k];
+    const v8i z = depth_row(zrow_a, zdx, fx, z0);
+    // Both in [0, 2^24): the signed comparison is the unsigned one.
+    const v8i st = (v8i)(zold & kDepthMax);
+    const v8i pass = Depth == 1 ? (v8i)(z < st) : (v8i)(z <= st);
+    rm &= bits8(pass);
+    if (ZW && rm) store_row(zrow, (zold & ~kDepthMax) | (v8u)z, rm, full);
+    return rm;
+}
+
+// stage_fog<Linear, per fragment>: f = clamp((end - c) scale), C' = f C + (1 - f) C_f.
+inline void fog_row(v8f col[4], v8f coord, float fog_e, float fog_sc, const float fog_c[3]) {
+    const v8f f = clamp01v((splat(fog_e) - coord) * fog_sc);
+    for (int c = 0; c < 3; ++c) col[c] = f * col[c] + (splat(1.0f) - f) * fog_c[c];
+}
+
+// stage_blend_src_alpha: SRC_ALPHA, ONE_MINUS_SRC_ALPHA against the row's words.
+inline void blend_row(v8f col[4], const uint32_t* crow, bool full, int ncols) {
+    v8u dw = {};
+    if (full) std::memcpy(&dw, crow, sizeof(dw));
+    else for (int k = 0; k < ncols; ++k) dw[k] = crow[k];
+    const v8f a = clamp01v(col[3]);
+    for (int c = 0; c < 4; ++c) {
+        const v8f d = __builtin_convertvector((v8i)((dw >> (8 * c)) & 0xFFu), v8f) / 255.0f;
+        col[c] = clamp01v(clamp01v(col[c]) * a + d * (splat(1.0f) - a));
+    }
+}
+
 template <int Depth /*0 off, 1 less, 2 lequal*/, bool ZW, bool Smooth, bool Blend, bool Fog>
 void fused_fill(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& tally) {
     const uint64_t mask = b.mask;
@@ -997,29 +1047,8 @@ void fused_fill(const Prim& p, const Target& t, FragBlock& b, raster::FragTally&
         const float fy = float(by - oy + r);
         const size_t off = size_t(by + r) * width + size_t(bx);
         if constexpr (Depth != 0) {
-            uint32_t* zrow = depth_base + off;
-            v8u zold = {};
-            if (full) std::memcpy(&zold, zrow, sizeof(zold));
-            else for (int k = 0; k < ncols; ++k) zold[k] = zrow[k];
-            // The composed stage_depth_interp, lane for lane.
-            const v8i z = depth_row(za + zdy * fy, zdx, fx, z0);
-            const v8u zin = (v8u)z;
-            // Both in [0, 2^24): the signed comparison is the unsigned one.
-            const v8i st = (v8i)(zold & kDepthMax);
-            const v8i pass = Depth == 1 ? (v8i)(z < st) : (v8i)(z <= st);
-            rm &= bits8(pass);
+            rm = depth_test_row<Depth, ZW>(depth_base + off, rm, full, ncols, za + zdy * fy, zdx, fx, z0);
             if (!rm) continue;
-            if constexpr (ZW) {
-                const v8u zw = (zold & ~kDepthMax) | zin;
-                if (rm == 0xFFu && full) {
-                    std::memcpy(zrow, &zw, sizeof(zw));
-                } else {
-                    for (uint32_t m = rm; m; m &= m - 1) {
-                        const int k = __builtin_ctz(m);
-                        zrow[k] = zw[k];
-                    }
-                }
-            }
         }
         v8f col[4];
         v8f p1 = {}, p2 = {};
@@ -1042,30 +1071,10 @@ void fused_fill(const Prim& p, const Target& t, FragBlock& b, raster::FragTally&
                 col[c] = splat(cv0[c]);
             }
         }
-        if constexpr (Fog) {
-            const v8f f = clamp01v((splat(fog_e) - ((splat(fv0) + p1 * fd1) + p2 * fd2)) * fog_sc);
-            for (int c = 0; c < 3; ++c) col[c] = f * col[c] + (splat(1.0f) - f) * fog_c[c];
-        }
+        if constexpr (Fog) fog_row(col, (splat(fv0) + p1 * fd1) + p2 * fd2, fog_e, fog_sc, fog_c);
         uint32_t* crow = color_base + off;
-        if constexpr (Blend) {
-            v8u dw = {};
-            if (full) std::memcpy(&dw, crow, sizeof(dw));
-            else for (int k = 0; k < ncols; ++k) dw[k] = crow[k];
-            const v8f a = clamp01v(col[3]);
-            for (int c = 0; c < 4; ++c) {
-                const v8f d = __builtin_convertvector((v8i)((dw >> (8 * c)) & 0xFFu), v8f) / 255.0f;
-                col[c] = clamp01v(clamp01v(col[c]) * a + d * (splat(1.0f) - a));
-            }
-        }
-        const v8u w = pack_row(col[0], col[1], col[2], col[3]);
-        if (rm == 0xFFu && full) {
-            std::memcpy(crow, &w, sizeof(w));
-        } else {
-            for (uint32_t m = rm; m; m &= m - 1) {
-                const int k = __builtin_ctz(m);
-                crow[k] = w[k];
-            }
-        }
+        if constexpr (Blend) blend_row(col, crow, full, ncols);
+        store_row(crow, pack_row(col[0], col[1], col[2], col[3]), rm, full);
         passed |= uint64_t(rm) << (8 * r);
     }
     b.mask = passed;

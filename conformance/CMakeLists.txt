@@ -44,11 +44,12 @@ target_include_directories(gls_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gls_common PUBLIC PNG::PNG)
 
 add_library(gls_stream STATIC
-  replay/call_table.cpp replay/gl_enums.cpp replay/stream.cpp replay/glu_expand.cpp
+  replay/call_table.cpp replay/gl_enums.cpp replay/stream.cpp replay/glu_expand.cpp replay/glu_expand_mipmap.cpp
   ${GLS_GENERATED}/gl_enums.inc)
 target_include_directories(gls_stream PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/replay
   ${GLS_SHIM_DIR} ${GLS_GENERATED})
-target_link_libraries(gls_stream PUBLIC gls_common)
+# glu_core (glu_subset/): the mipmap builders the harness expansion runs.
+target_link_libraries(gls_stream PUBLIC gls_common glu_core)
 set_property(SOURCE replay/call_table.cpp replay/player.cpp APPEND PROPERTY OBJECT_DEPENDS ${GLS_SHIM_DIR}/api/gl_api.inc)
 
 # ---- tools (build/bin) ---------------------------------------------------------
@@ -65,7 +66,7 @@ target_link_libraries(gls-unit PRIVATE gls_stream)
 add_test(NAME conformance.unit.parser COMMAND gls-unit parser ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad)
 add_test(NAME conformance.unit.diff COMMAND gls-unit diff)
 add_test(NAME conformance.unit.cases_parse COMMAND gls-unit cases ${CMAKE_CURRENT_SOURCE_DIR}/cases)
-add_test(NAME conformance.unit.pending_cases_parse COMMAND gls-unit cases ${CMAKE_CURRENT_SOURCE_DIR}/cases/pending 1)
+add_test(NAME conformance.unit.pending_cases_parse COMMAND gls-unit cases ${CMAKE_CURRENT_SOURCE_DIR}/cases/pending 0)
 add_test(NAME conformance.unit.replay_message
   COMMAND gls-replay --check ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad/unknown_function.gls)
 set_tests_properties(conformance.unit.replay_message PROPERTIES

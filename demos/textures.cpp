@@ -24,8 +24,8 @@
 //                 view turns (a sphere map's cannot)
 //   multitexture  a room lit by light maps: unit 0 the base textures, unit 1 a
 //                 light map per surface (computed from three lamps), side by
-//                 side: the base alone, the light map alone, and both:
-//                 GL_COMBINE, GL_MODULATE of PREVIOUS and TEXTURE, GL_RGB_SCALE 2
+//                 side: the base alone, the light map alone, and both
+//                 (GL_REPLACE on unit 0, GL_MODULATE on unit 1)
 //
 // Options: --mipmap on|off (house, temple, multitexture), --filter NAME and
 // --levels on|off (plane).  Keys: M mipmaps on/off, F next filter (plane),
@@ -142,6 +142,25 @@ void backdrop(Rgb top, Rgb bottom) {
     glEnd();
 }
 
+// An opaque dark strip along the bottom (or the top) of panel `r`, under its
+// caption (or title): text over a busy texture is hard to read. Call between
+// begin_overlay and end_overlay (pixel coordinates, shifted by half a pixel:
+// the strip's edges fall on pixel boundaries).
+void label_bar(const Rect& r, bool top) {
+    const float h = std::round(label_size(r) * (top ? 2.2f : 2.0f));
+    const float x0 = float(r.x) - 0.5f, x1 = float(r.x + r.w) - 0.5f;
+    const float y0 = (top ? float(r.y + r.h) - h : float(r.y)) - 0.5f, y1 = y0 + h;
+    glColor3f(0.05f, 0.055f, 0.07f);
+    glBegin(GL_TRIANGLES);
+    glVertex2f(x0, y0);
+    glVertex2f(x1, y0);
+    glVertex2f(x1, y1);
+    glVertex2f(x0, y0);
+    glVertex2f(x1, y1);
+    glVertex2f(x0, y1);
+    glEnd();
+}
+
 // ------------------------------------------------------------------ the house and the temple
 enum Material { kBrick, kSlate, kWood, kWindow, kGrass, kCobbles, kMarble, kTerracotta, kNumMaterials };
 
@@ -248,9 +267,9 @@ struct Lamp {
     glm::vec3 color;
 };
 const Lamp kLamps[] = {
-    {{-2.75f, 2.1f, -3.6f}, {1.0f, 0.62f, 0.25f}},
-    {{2.75f, 2.1f, -1.6f}, {1.0f, 0.7f, 0.35f}},
-    {{0.6f, 2.6f, -5.75f}, {0.35f, 0.55f, 1.0f}},
+    {{-2.75f, 1.9f, -4.4f}, {1.0f, 0.6f, 0.22f}},
+    {{2.75f, 1.9f, -3.2f}, {1.0f, 0.72f, 0.36f}},
+    {{0.0f, 2.5f, -5.75f}, {0.45f, 0.62f, 1.0f}},
 };
 
 // A surface of the room: origin, the edges along s and t, its normal (into
@@ -270,20 +289,19 @@ const Wall kRoom[] = {
 constexpr int kLightMapSize = 64;
 
 // The light a point receives from the lamps (diffuse, inverse-square with a
-// constant term, plus a little ambient), halved: the combine stage scales by 2.
+// constant term, plus a little ambient), clamped to 1.
 Image light_map(const Wall& w) {
     Image im(kLightMapSize, kLightMapSize);
     for (int j = 0; j < kLightMapSize; ++j)
         for (int i = 0; i < kLightMapSize; ++i) {
             const glm::vec3 p = w.o + w.a * ((float(i) + 0.5f) / kLightMapSize) + w.b * ((float(j) + 0.5f) / kLightMapSize);
-            glm::vec3 c(0.07f, 0.07f, 0.09f);
+            glm::vec3 c(0.11f, 0.11f, 0.13f);
             for (const Lamp& l : kLamps) {
                 const glm::vec3 d = l.pos - p;
                 const float dist2 = glm::dot(d, d);
                 const float ndl = std::max(0.0f, glm::dot(w.n, d) / std::sqrt(dist2));
-                c += l.color * (ndl * 2.2f / (0.6f + dist2));
+                c += l.color * (ndl * 3.2f / (0.5f + dist2));
             }
-            c *= 0.5f;
             im.set(i, j, c.r, c.g, c.b);
         }
     return im;
@@ -391,7 +409,7 @@ private:
         }
         if ((mode == kChecker || mode == kPlane) && !checker_plain_) {
             const float light[3] = {0.94f, 0.93f, 0.88f}, dark[3] = {0.14f, 0.16f, 0.24f};
-            const Image ch = checker_image(64, 8, light, dark);
+            const Image ch = checker_image(256, 8, light, dark);
             checker_plain_ = texture_2d(ch, false, GL_REPEAT);
             checker_mip_ = texture_2d(ch, true, GL_REPEAT);
             checker_levels_ = coloured_levels(light, dark);
@@ -400,7 +418,7 @@ private:
             glGenTextures(1, &cube_);
             glBindTexture(GL_TEXTURE_CUBE_MAP, cube_);
             for (int f = 0; f < 6; ++f) {
-                const Image im = cube_face_image(f, 128);
+                const Image im = cube_face_image(f, 256);
                 glTexImage2D(GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), 0, GL_RGBA, im.w, im.h, 0, GL_RGBA,
                              GL_UNSIGNED_BYTE, im.rgba.data());
             }
@@ -485,18 +503,21 @@ private:
         begin_overlay(r.w, r.h);
         panel_title(r, house ? "textured house: brick, slate, planks, glass, cobbles, grass"
                              : "textured temple: marble tinted by each face's colour, terracotta tiles");
+        label_bar(r, false);
         panel_caption(r, std::string("every texture generated in code; lit, GL_MODULATE, ") +
                              (mipmap_ ? "gluBuild2DMipmaps, GL_LINEAR_MIPMAP_LINEAR" : "GL_LINEAR (no mipmaps)"));
         end_overlay();
     }
 
     // ---------------------------------------------------------------- the checkerboard
-    // Mipmap levels 0..6 of a 64x64 checkerboard, each level tinted its own
-    // colour (red, orange, yellow, green, cyan, blue, violet); levels where a
-    // square is smaller than a texel are the average.
+    // Mipmap levels 0..8 of the 256x256 checkerboard, each level tinted its
+    // own colour (red, orange, yellow, green, cyan, blue, violet, magenta,
+    // grey), given one by one with glTexImage2D; levels where a square is
+    // smaller than a texel are the average.
     GLuint coloured_levels(const float light[3], const float dark[3]) {
-        static const float tint[7][3] = {{1, 0.25f, 0.2f}, {1, 0.62f, 0.15f}, {1, 0.95f, 0.2f}, {0.3f, 0.9f, 0.3f},
-                                         {0.2f, 0.85f, 0.95f}, {0.3f, 0.45f, 1}, {0.75f, 0.4f, 1}};
+        static const float tint[9][3] = {{1, 0.25f, 0.2f},   {1, 0.62f, 0.15f}, {1, 0.95f, 0.2f},
+                                         {0.3f, 0.9f, 0.3f}, {0.2f, 0.85f, 0.95f}, {0.3f, 0.45f, 1},
+                                         {0.7f, 0.4f, 1},    {1, 0.4f, 0.85f},  {0.7f, 0.7f, 0.7f}};
         GLuint id = 0;
         glGenTextures(1, &id);
         glBindTexture(GL_TEXTURE_2D, id);
@@ -504,7 +525,7 @@ private:
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-        for (int level = 0, size = 64; size >= 1; ++level, size /= 2) {
+        for (int level = 0, size = 256; size >= 1; ++level, size /= 2) {
             float a[3], b[3];
             for (int i = 0; i < 3; ++i) {
                 a[i] = light[i] * tint[level][i];
@@ -518,7 +539,7 @@ private:
     }
 
     // The plane y = 0 seen from 1.2 above it, looking a little down, out
-    // to z = -400 (100 repeats of the 64x64 checkerboard of 8 squares).
+    // to z = -400 (100 repeats of the 256x256 checkerboard of 8 x 8 squares).
     void checker_plane(const Rect& r, const View& view, GLuint tex, GLenum minf) {
         begin_panel(r, Rgb{0, 0, 0});
         backdrop(Rgb{0.2f, 0.36f, 0.66f}, Rgb{0.75f, 0.82f, 0.9f});
@@ -533,6 +554,9 @@ private:
         glEnable(GL_TEXTURE_2D);
         glBindTexture(GL_TEXTURE_2D, tex);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(minf));
+        // Magnified: GL_NEAREST with the min filters that take the nearest texel of a level.
+        const bool nearest = minf == GL_NEAREST || minf == GL_NEAREST_MIPMAP_NEAREST || minf == GL_NEAREST_MIPMAP_LINEAR;
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, nearest ? GL_NEAREST : GL_LINEAR);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
         glEnable(GL_DEPTH_TEST);
         glColor3f(1, 1, 1);
@@ -564,6 +588,7 @@ private:
                                   "gluBuild2DMipmaps: grey at the horizon"};
         for (int i = 0; i < 3; ++i) {
             panel_title(cells[size_t(i)], title[i]);
+            label_bar(cells[size_t(i)], false);
             panel_caption(cells[size_t(i)], caption[i]);
         }
         end_overlay();
@@ -575,9 +600,10 @@ private:
         checker_plane(all, view, tex, f.min);
         begin_overlay(all.w, all.h);
         panel_title(all, std::string("receding checkerboard: ") + f.name);
-        panel_caption(all, levels_ ? "each mipmap level in its own colour: red 0, orange 1, yellow 2, green 3, cyan 4"
-                                   : (is_mipmap(f.min) ? "mipmaps by gluBuild2DMipmaps (64x64 .. 1x1)"
-                                                       : "no mipmaps: 64x64, level 0 only"));
+        label_bar(all, false);
+        panel_caption(all, levels_ ? "mipmap levels in colour: red 0, orange 1, yellow 2, green 3, cyan 4, blue 5, violet 6"
+                                   : (is_mipmap(f.min) ? "mipmaps by gluBuild2DMipmaps (256x256 .. 1x1)"
+                                                       : "no mipmaps: 256x256, level 0 only"));
         end_overlay();
     }
 
@@ -666,10 +692,12 @@ private:
 
         begin_overlay(r.w, r.h);
         if (cube) {
-            panel_title(r, "cube map: GL_REFLECTION_MAP texgen, six faces of 128x128");
+            panel_title(r, "cube map: GL_REFLECTION_MAP texgen, six faces of 256x256");
+            label_bar(r, false);
             panel_caption(r, "the texture matrix turns the eye-space reflection back to the world: turn the view");
         } else {
             panel_title(r, "sphere map: GL_SPHERE_MAP texgen of a 256x256 mirrored-ball image");
+            label_bar(r, false);
             panel_caption(r, "the reflection is fixed to the eye: turned, it no longer matches the sky");
         }
         end_overlay();
@@ -687,22 +715,13 @@ private:
                 glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
             }
             if (panel != 0) {
-                // Unit 1 (or unit 0 alone): the light map, scaled by 2 in a
-                // COMBINE stage (it is stored at half intensity).
+                // Unit 1 (or unit 0 alone): the light map, times what the unit
+                // before it made (GL_MODULATE), or alone (GL_REPLACE).
                 const GLenum unit = panel == 1 ? GL_TEXTURE0 : GL_TEXTURE1;
                 glActiveTexture(unit);
                 glEnable(GL_TEXTURE_2D);
                 glBindTexture(GL_TEXTURE_2D, light_maps_[i]);
-                glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
-                glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, panel == 1 ? GL_REPLACE : GL_MODULATE);
-                glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
-                glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
-                glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PREVIOUS);
-                glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
-                glTexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 2.0f);
-                glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE);
-                glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PREVIOUS);
-                glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_ALPHA);
+                glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, panel == 1 ? GL_REPLACE : GL_MODULATE);
             }
             const GLenum light_unit = panel == 1 ? GL_TEXTURE0 : GL_TEXTURE1;
             glBegin(GL_TRIANGLES);
@@ -740,7 +759,7 @@ private:
             begin_panel(r, Rgb{0.02f, 0.02f, 0.03f});
             glMatrixMode(GL_PROJECTION);
             glLoadIdentity();
-            gluPerspective(62.0, r.aspect(), 0.1, 30.0);
+            gluPerspective(56.0, r.aspect(), 0.1, 30.0);
             glMatrixMode(GL_MODELVIEW);
             glLoadIdentity();
             gluLookAt(0, 1.5, 1.6f / view.zoom, 0, 1.3, -4, 0, 1, 0);
@@ -756,10 +775,11 @@ private:
         }
         begin_overlay(all.w, all.h);
         const char* title[3] = {"unit 0: base textures", "unit 1: light maps", "unit 0 x unit 1"};
-        const char* caption[3] = {"GL_REPLACE", "GL_COMBINE GL_REPLACE, GL_RGB_SCALE 2",
-                                  "GL_COMBINE GL_MODULATE (PREVIOUS, TEXTURE), GL_RGB_SCALE 2"};
+        const char* caption[3] = {"GL_REPLACE", "GL_REPLACE, 64x64 each", "GL_MODULATE on unit 1"};
         for (int i = 0; i < 3; ++i) {
+            label_bar(cells[size_t(i)], true);
             panel_title(cells[size_t(i)], title[i]);
+            label_bar(cells[size_t(i)], false);
             panel_caption(cells[size_t(i)], caption[i]);
         }
         end_overlay();

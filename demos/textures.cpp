@@ -128,6 +128,7 @@ void backdrop(Rgb top, Rgb bottom) {
     glLoadIdentity();
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_LIGHTING);
+    glShadeModel(GL_SMOOTH);
     glBegin(GL_TRIANGLES);
     glColor3f(bottom.r, bottom.g, bottom.b);
     glVertex2f(-1, -1);
@@ -294,7 +295,8 @@ Image light_map(const Wall& w) {
     Image im(kLightMapSize, kLightMapSize);
     for (int j = 0; j < kLightMapSize; ++j)
         for (int i = 0; i < kLightMapSize; ++i) {
-            const glm::vec3 p = w.o + w.a * ((float(i) + 0.5f) / kLightMapSize) + w.b * ((float(j) + 0.5f) / kLightMapSize);
+            const glm::vec3 p =
+                w.o + w.a * ((float(i) + 0.5f) / kLightMapSize) + w.b * ((float(j) + 0.5f) / kLightMapSize);
             glm::vec3 c(0.11f, 0.11f, 0.13f);
             for (const Lamp& l : kLamps) {
                 const glm::vec3 d = l.pos - p;
@@ -427,7 +429,8 @@ private:
             glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
             glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
         }
-        if (mode == kSphereMap && !sphere_map_) sphere_map_ = texture_2d(sphere_map_image(256), false, GL_CLAMP_TO_EDGE);
+        if (mode == kSphereMap && !sphere_map_)
+            sphere_map_ = texture_2d(sphere_map_image(256), false, GL_CLAMP_TO_EDGE);
         if (mode == kMultitexture && !light_maps_[0])
             for (int i = 0; i < int(sizeof kRoom / sizeof kRoom[0]); ++i)
                 light_maps_[i] = texture_2d(light_map(kRoom[i]), false, GL_CLAMP_TO_EDGE);
@@ -460,7 +463,6 @@ private:
         sun_light(sun, 0.78f, 0.38f);
         glEnable(GL_DEPTH_TEST);
         glEnable(GL_CULL_FACE);
-        glShadeModel(GL_FLAT);
         glEnable(GL_TEXTURE_2D);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
 
@@ -555,7 +557,8 @@ private:
         glBindTexture(GL_TEXTURE_2D, tex);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GLint(minf));
         // Magnified: GL_NEAREST with the min filters that take the nearest texel of a level.
-        const bool nearest = minf == GL_NEAREST || minf == GL_NEAREST_MIPMAP_NEAREST || minf == GL_NEAREST_MIPMAP_LINEAR;
+        const bool nearest =
+            minf == GL_NEAREST || minf == GL_NEAREST_MIPMAP_NEAREST || minf == GL_NEAREST_MIPMAP_LINEAR;
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, nearest ? GL_NEAREST : GL_LINEAR);
         glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
         glEnable(GL_DEPTH_TEST);
@@ -601,9 +604,9 @@ private:
         begin_overlay(all.w, all.h);
         panel_title(all, std::string("receding checkerboard: ") + f.name);
         label_bar(all, false);
-        panel_caption(all, levels_ ? "mipmap levels in colour: red 0, orange 1, yellow 2, green 3, cyan 4, blue 5, violet 6"
-                                   : (is_mipmap(f.min) ? "mipmaps by gluBuild2DMipmaps (256x256 .. 1x1)"
-                                                       : "no mipmaps: 256x256, level 0 only"));
+        panel_caption(all, levels_            ? "levels in colour: red 0, orange 1, yellow 2, green 3, cyan 4, blue 5"
+                           : is_mipmap(f.min) ? "mipmaps by gluBuild2DMipmaps (256x256 .. 1x1)"
+                                              : "no mipmaps: 256x256, level 0 only");
         end_overlay();
     }
 

@@ -33,9 +33,9 @@ glm::vec3 sky(const glm::vec3& d) {
 
 glm::vec3 pillar_color(int i) {
     static const glm::vec3 c[kPillars] = {
-        {0.85f, 0.18f, 0.15f}, {0.95f, 0.62f, 0.12f}, {0.92f, 0.86f, 0.2f}, {0.3f, 0.7f, 0.25f},
+        {0.85f, 0.18f, 0.15f}, {0.95f, 0.62f, 0.12f}, {0.92f, 0.86f, 0.2f},  {0.3f, 0.7f, 0.25f},
         {0.15f, 0.6f, 0.65f},  {0.2f, 0.35f, 0.85f},  {0.55f, 0.25f, 0.75f}, {0.9f, 0.4f, 0.6f},
-        {0.96f, 0.5f, 0.32f}, {0.25f, 0.5f, 0.95f}, {0.65f, 0.8f, 0.2f}, {0.85f, 0.3f, 0.45f},
+        {0.96f, 0.5f, 0.32f},  {0.25f, 0.5f, 0.95f},  {0.65f, 0.8f, 0.2f},   {0.85f, 0.3f, 0.45f},
     };
     return c[((i % kPillars) + kPillars) % kPillars];
 }
@@ -48,7 +48,7 @@ glm::vec3 environment(const glm::vec3& d) {
     const float ground_dist = d.y < 0 ? -1.0f / d.y : 1e9f;  // along the ray
     const float pillar_dist = horiz > 1e-6f ? kPillarRing / horiz : 1e9f;
     if (pillar_dist < ground_dist) {
-        const float y = d.y * pillar_dist;  // height where the ray meets the ring
+        const float y = d.y * pillar_dist;                                        // height where the ray meets the ring
         const float az = std::atan2(d.z, d.x) / (2 * kPi) * float(kPillars * 2);  // half-steps
         const int slot = int(std::floor(az));
         const float u = az - float(slot);
@@ -101,16 +101,16 @@ Image sphere_map_image(int size) {
     for (int j = 0; j < size; ++j)
         for (int i = 0; i < size; ++i)
             supersample(im, i, j, [](float s, float t) {
-            float x = 2 * s - 1, y = 2 * t - 1;
-            const float rr = x * x + y * y;
-            if (rr > 1) {  // outside the disc: the rim's colour
-                const float k = 1 / std::sqrt(rr);
-                x *= k;
-                y *= k;
-            }
-            const float z = std::sqrt(std::max(0.0f, 1 - x * x - y * y));
-            return glm::normalize(glm::vec3(2 * z * x, 2 * z * y, 2 * z * z - 1));
-        });
+                float x = 2 * s - 1, y = 2 * t - 1;
+                const float rr = x * x + y * y;
+                if (rr > 1) {  // outside the disc: the rim's colour
+                    const float k = 1 / std::sqrt(rr);
+                    x *= k;
+                    y *= k;
+                }
+                const float z = std::sqrt(std::max(0.0f, 1 - x * x - y * y));
+                return glm::normalize(glm::vec3(2 * z * x, 2 * z * y, 2 * z * z - 1));
+            });
     return im;
 }
 
@@ -119,18 +119,18 @@ Image cube_face_image(int face, int size) {
     for (int j = 0; j < size; ++j)
         for (int i = 0; i < size; ++i)
             supersample(im, i, j, [face](float s, float t) {
-            const float sc = 2 * s - 1, tc = 2 * t - 1;
-            glm::vec3 d;
-            switch (face) {  // table 3.19 solved for the direction
-                case 0: d = {1, -tc, -sc}; break;
-                case 1: d = {-1, -tc, sc}; break;
-                case 2: d = {sc, 1, tc}; break;
-                case 3: d = {sc, -1, -tc}; break;
-                case 4: d = {sc, -tc, 1}; break;
-                default: d = {-sc, -tc, -1}; break;
-            }
-            return glm::normalize(d);
-        });
+                const float sc = 2 * s - 1, tc = 2 * t - 1;
+                glm::vec3 d;
+                switch (face) {  // table 3.19 solved for the direction
+                    case 0: d = {1, -tc, -sc}; break;
+                    case 1: d = {-1, -tc, sc}; break;
+                    case 2: d = {sc, 1, tc}; break;
+                    case 3: d = {sc, -1, -tc}; break;
+                    case 4: d = {sc, -tc, 1}; break;
+                    default: d = {-sc, -tc, -1}; break;
+                }
+                return glm::normalize(d);
+            });
     return im;
 }
 

@@ -89,7 +89,7 @@ Image roof_tiles_image(int size, int rows, int per_row, float r, float g, float 
             const int row = int(fy / row_h);
             const float fx = float(x) + 0.5f + (row % 2 ? tile_w / 2 : 0.0f);
             const int col = int(fx / tile_w) % per_row;
-            const float v = (fy - float(row) * row_h) / row_h;               // 0 at the tile's lower edge
+            const float v = (fy - float(row) * row_h) / row_h;                 // 0 at the tile's lower edge
             const float u = (fx - std::floor(fx / tile_w) * tile_w) / tile_w;  // 0..1 across it
             const float n = fractal_noise(float(x) / 6, float(y) / 6, size / 6, 3, 11);
             const float k = 0.85f + 0.3f * rand01(col, row, 5);
@@ -180,7 +180,8 @@ Image cobbles_image(int size, int cells) {
                         d2 = d1;
                         d1 = d;
                         best = wy * cells + wx;
-                    } else if (d < d2) d2 = d;
+                    } else if (d < d2)
+                        d2 = d;
                 }
             const float edge = d2 - d1;  // 0 on the border between two stones
             const float n = fractal_noise(float(x) / 5, float(y) / 5, size / 5, 2, 41);

@@ -26,8 +26,12 @@
 //                 light map per surface (computed from three lamps), side by
 //                 side: the base alone, the light map alone, and both
 //                 (GL_REPLACE on unit 0, GL_MODULATE on unit 1)
+//   combine       DOT3 bump mapping (GL_COMBINE, 3.8.13): a brick wall's normal
+//                 map on unit 0, the vector to a moving point light in the
+//                 vertex colour, GL_DOT3_RGB of the two; unit 1 adds an
+//                 ambient constant (GL_ADD), unit 2 multiplies by the bricks
 //
-// Options: --mipmap on|off (house, temple, multitexture), --filter NAME and
+// Options: --mipmap on|off (house, temple, multitexture, combine), --filter NAME and
 // --levels on|off (plane).  Keys: M mipmaps on/off, F next filter (plane),
 // L coloured levels (plane).
 //
@@ -59,7 +63,7 @@ using namespace glshim_demo;
 
 constexpr float kPi = 3.14159265358979f;
 
-enum Mode { kHouse, kTemple, kChecker, kPlane, kSphereMap, kCubeMap, kMultitexture };
+enum Mode { kHouse, kTemple, kChecker, kPlane, kSphereMap, kCubeMap, kMultitexture, kCombine };
 
 struct Filter {
     GLenum min;
@@ -316,18 +320,19 @@ public:
     const char* program() const override { return "glshim-textures"; }
     const char* summary() const override {
         return "texture mapping: a textured house and temple, mipmaps on a receding checkerboard, sphere and "
-               "cube environment maps, light maps by multitexture (every image generated in code)";
+               "cube environment maps, light maps by multitexture, DOT3 bump mapping (every image generated in code)";
     }
     std::vector<std::string> modes() const override {
-        return {"house", "temple", "checker", "plane", "spheremap", "cubemap", "multitexture"};
+        return {"house", "temple", "checker", "plane", "spheremap", "cubemap", "multitexture", "combine"};
     }
     void default_size(int& w, int& h) const override {
-        const bool wide = mode == kChecker || mode == kMultitexture;
+        const bool wide = mode == kChecker || mode == kMultitexture || mode == kCombine;
         w = wide ? 1200 : 800;
         h = wide ? 420 : 600;
     }
     std::string options_help() const override {
-        return "  --mipmap on|off  house, temple, multitexture: GL_LINEAR_MIPMAP_LINEAR or GL_LINEAR (default on)\n"
+        return "  --mipmap on|off  house, temple, multitexture, combine: GL_LINEAR_MIPMAP_LINEAR or GL_LINEAR\n"
+               "                   (default on)\n"
                "  --filter NAME    plane: the minification filter, nearest, linear, nearest-mipmap-nearest,\n"
                "                   linear-mipmap-nearest, nearest-mipmap-linear, linear-mipmap-linear (default)\n"
                "  --levels on|off  plane: each mipmap level in its own colour (default off)\n";
@@ -367,9 +372,11 @@ public:
         else return false;
         return true;
     }
+    bool animated() const override { return mode == kCombine; }  // the moving light
     std::string status() const override {
         if (mode == kPlane) return std::string(kFilters[filter_].name) + (levels_ ? ", coloured levels" : "");
-        if (mode == kHouse || mode == kTemple || mode == kMultitexture) return mipmap_ ? "mipmaps" : "no mipmaps";
+        if (mode == kHouse || mode == kTemple || mode == kMultitexture || mode == kCombine)
+            return mipmap_ ? "mipmaps" : "no mipmaps";
         return "";
     }
 
@@ -389,6 +396,7 @@ public:
             case kSphereMap:
             case kCubeMap: draw_spheres(all, view); break;
             case kMultitexture: draw_room(all, view); break;
+            case kCombine: draw_bump(all, view); break;
         }
     }
 
@@ -396,7 +404,7 @@ private:
     // The textures of the current mode, made the first time it is drawn
     // (a trace of one mode then carries only its own images).
     void make_textures() {
-        const bool building = mode == kHouse || mode == kTemple || mode == kMultitexture;
+        const bool building = mode == kHouse || mode == kTemple || mode == kMultitexture || mode == kCombine;
         if (building && !tex_[kBrick]) {
             tex_[kBrick] = texture_2d(bricks_image(128, 8, 4), true, GL_REPEAT);
             tex_[kWood] = texture_2d(planks_image(64, 128, 5), true, GL_REPEAT);
@@ -431,6 +439,7 @@ private:
         }
         if (mode == kSphereMap && !sphere_map_)
             sphere_map_ = texture_2d(sphere_map_image(256), false, GL_CLAMP_TO_EDGE);
+        if (mode == kCombine && !normal_map_) normal_map_ = texture_2d(bricks_normal_map(128, 8, 4), true, GL_REPEAT);
         if (mode == kMultitexture && !light_maps_[0])
             for (int i = 0; i < int(sizeof kRoom / sizeof kRoom[0]); ++i)
                 light_maps_[i] = texture_2d(light_map(kRoom[i]), false, GL_CLAMP_TO_EDGE);
@@ -788,9 +797,133 @@ private:
         end_overlay();
     }
 
+    // ---------------------------------------------------------------- DOT3 bump mapping
+    // A brick wall in the plane z = 0 (x -2..2, y -1.5..1.5), its tangent
+    // frame the world's axes (s along x, t along y, the normal +z), lit by a
+    // point light in front of it: each vertex carries the unit vector to the
+    // light as its colour ((L + 1) / 2), and GL_DOT3_RGB of that and the
+    // normal map's texel is the diffuse term per pixel (GL 1.5 table 3.24).
+    //   panel 0: the normal map (GL_REPLACE)
+    //   panel 1: unit 0, GL_COMBINE GL_DOT3_RGB (TEXTURE, PRIMARY_COLOR)
+    //   panel 2: unit 1 adds an ambient GL_CONSTANT (GL_ADD), unit 2 multiplies
+    //            by the bricks (GL_MODULATE)
+    void bump_wall(int panel, const glm::vec3& light) {
+        glActiveTexture(GL_TEXTURE0);
+        glEnable(GL_TEXTURE_2D);
+        glBindTexture(GL_TEXTURE_2D, normal_map_);
+        if (panel == 0) {
+            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+        } else {
+            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+            glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGB);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_TEXTURE);
+            glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PRIMARY_COLOR);
+            glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
+            glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_REPLACE);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_ALPHA, GL_PRIMARY_COLOR);
+            glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_ALPHA, GL_SRC_ALPHA);
+        }
+        if (panel == 2) {
+            // A unit only works with a complete texture enabled: unit 1 has
+            // the bricks too, though its combiner does not read them.
+            const GLfloat ambient[4] = {0.16f, 0.16f, 0.18f, 1};
+            glActiveTexture(GL_TEXTURE1);
+            glEnable(GL_TEXTURE_2D);
+            glBindTexture(GL_TEXTURE_2D, tex_[kBrick]);
+            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
+            glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_ADD);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_PREVIOUS);
+            glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_SRC_COLOR);
+            glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_CONSTANT);
+            glTexEnvi(GL_TEXTURE_ENV, GL_OPERAND1_RGB, GL_SRC_COLOR);
+            glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, ambient);
+            glActiveTexture(GL_TEXTURE2);
+            glEnable(GL_TEXTURE_2D);
+            glBindTexture(GL_TEXTURE_2D, tex_[kBrick]);
+            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+            glActiveTexture(GL_TEXTURE0);
+        }
+        const int nx = 32, ny = 24;
+        auto vertex = [&](int i, int j) {
+            const glm::vec3 p(-2.0f + 4.0f * float(i) / nx, -1.5f + 3.0f * float(j) / ny, 0);
+            const glm::vec3 l = glm::normalize(light - p);
+            glColor3f((l.x + 1) / 2, (l.y + 1) / 2, (l.z + 1) / 2);
+            const float s = (p.x + 2) * 0.5f, t = (p.y + 1.5f) * 0.5f;
+            glMultiTexCoord2f(GL_TEXTURE0, s, t);
+            if (panel == 2) {
+                glMultiTexCoord2f(GL_TEXTURE1, s, t);
+                glMultiTexCoord2f(GL_TEXTURE2, s, t);
+            }
+            glVertex3f(p.x, p.y, p.z);
+        };
+        glBegin(GL_TRIANGLES);
+        for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i) {
+                vertex(i, j);
+                vertex(i + 1, j);
+                vertex(i + 1, j + 1);
+                vertex(i, j);
+                vertex(i + 1, j + 1);
+                vertex(i, j + 1);
+            }
+        glEnd();
+        for (int u = 2; u >= 1; --u) {  // texturing_off() sees to units 0 and 1
+            glActiveTexture(GLenum(GL_TEXTURE0 + u));
+            glDisable(GL_TEXTURE_2D);
+            glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        }
+        texturing_off();
+        // The light: a small bright square.
+        glColor3f(1.0f, 0.95f, 0.6f);
+        glBegin(GL_TRIANGLES);
+        const float k = 0.06f;
+        for (const glm::vec2& q : {glm::vec2(-k, -k), glm::vec2(k, -k), glm::vec2(k, k), glm::vec2(-k, -k),
+                                   glm::vec2(k, k), glm::vec2(-k, k)})
+            glVertex3f(light.x + q.x, light.y + q.y, light.z);
+        glEnd();
+    }
+
+    void draw_bump(const Rect& all, const View& view) {
+        const GLenum minf = mipmap_ ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR;
+        min_filter(tex_[kBrick], minf);
+        min_filter(normal_map_, minf);
+        const float t = float(view.time);
+        const glm::vec3 light(-0.9f + 1.1f * std::cos(t * 0.8f), 0.5f + 0.6f * std::sin(t * 1.1f), 0.7f);
+        const auto cells = grid(all, 3, 1, 4);
+        for (int i = 0; i < 3; ++i) {
+            const Rect& r = cells[size_t(i)];
+            begin_panel(r, Rgb{0.03f, 0.03f, 0.04f});
+            glMatrixMode(GL_PROJECTION);
+            glLoadIdentity();
+            gluPerspective(40.0, r.aspect(), 0.5, 30.0);
+            glMatrixMode(GL_MODELVIEW);
+            glLoadIdentity();
+            gluLookAt(0.9, 0.35, 5.8 / view.zoom, 0, 0, 0, 0, 1, 0);
+            glRotatef(view.pitch, 1, 0, 0);
+            glRotatef(view.yaw, 0, 1, 0);
+            glDisable(GL_LIGHTING);
+            glEnable(GL_DEPTH_TEST);
+            glShadeModel(GL_SMOOTH);
+            bump_wall(i, light);
+            glDisable(GL_DEPTH_TEST);
+        }
+        begin_overlay(all.w, all.h);
+        const char* title[3] = {"unit 0: a normal map", "GL_DOT3_RGB: N . L per pixel", "+ ambient, x bricks"};
+        const char* caption[3] = {"the bricks' height field as (N + 1) / 2", "L to the light in the vertex colour",
+                                  "unit 1 GL_ADD GL_CONSTANT, unit 2 GL_MODULATE"};
+        for (int i = 0; i < 3; ++i) {
+            label_bar(cells[size_t(i)], true);
+            panel_title(cells[size_t(i)], title[i]);
+            label_bar(cells[size_t(i)], false);
+            panel_caption(cells[size_t(i)], caption[i]);
+        }
+        end_overlay();
+    }
+
     Model house_, temple_;
     GLuint tex_[kNumMaterials] = {};
-    GLuint checker_plain_ = 0, checker_mip_ = 0, checker_levels_ = 0, cube_ = 0, sphere_map_ = 0;
+    GLuint checker_plain_ = 0, checker_mip_ = 0, checker_levels_ = 0, cube_ = 0, sphere_map_ = 0, normal_map_ = 0;
     GLuint light_maps_[5] = {};
     bool mipmap_ = true, levels_ = false;
     int filter_ = 5;  // linear-mipmap-linear

@@ -80,6 +80,33 @@ Image bricks_image(int size, int rows, int per_row) {
     return im;
 }
 
+Image bricks_normal_map(int size, int rows, int per_row) {
+    const float row_h = float(size) / float(rows), brick_w = float(size) / float(per_row);
+    const float mortar = std::max(1.0f, float(size) / 64.0f), bevel = mortar * 3.5f;
+    // The height field, in texels: 0 in the mortar, up to 3 on a brick.
+    std::vector<float> height(size_t(size) * size_t(size));
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const float fy = float(y) + 0.5f;
+            const int row = int(fy / row_h);
+            const float fx = float(x) + 0.5f + (row % 2 ? brick_w / 2 : 0.0f);
+            const float in_y = fy - float(row) * row_h, in_x = fx - std::floor(fx / brick_w) * brick_w;
+            const float d = std::min(std::min(in_x, brick_w - in_x), std::min(in_y, row_h - in_y));
+            const float rise = smooth(clamp01((d - mortar) / bevel));
+            const float rough = fractal_noise(float(x) / 4, float(y) / 4, size / 4, 3, 71);
+            height[size_t(y) * size_t(size) + size_t(x)] = 3.0f * rise + 0.6f * rough;
+        }
+    Image im(size, size);
+    auto h = [&](int x, int y) { return height[size_t(wrap(y, size)) * size_t(size) + size_t(wrap(x, size))]; };
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const float dx = (h(x + 1, y) - h(x - 1, y)) / 2, dy = (h(x, y + 1) - h(x, y - 1)) / 2;
+            const float len = std::sqrt(dx * dx + dy * dy + 1);
+            im.set(x, y, (-dx / len + 1) / 2, (-dy / len + 1) / 2, (1 / len + 1) / 2);
+        }
+    return im;
+}
+
 Image roof_tiles_image(int size, int rows, int per_row, float r, float g, float b) {
     Image im(size, size);
     const float row_h = float(size) / float(rows), tile_w = float(size) / float(per_row);

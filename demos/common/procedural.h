@@ -28,6 +28,11 @@ float fractal_noise(float x, float y, int period, int octaves, uint32_t seed);
 // Red-brown bricks in light mortar, `rows` courses of `per_row` bricks,
 // every other course offset by half a brick.
 Image bricks_image(int size, int rows, int per_row);
+// The normal map of bricks_image(size, rows, per_row) for DOT3 bump mapping:
+// the bricks stand out of the mortar with bevelled edges and a rough face;
+// each texel is the unit normal n of that height field (z out of the wall)
+// stored as (n + 1) / 2, as GL_DOT3_RGB expects it (GL 1.5 section 3.8.13).
+Image bricks_normal_map(int size, int rows, int per_row);
 // Slate roof tiles: `rows` overlapping rows of `per_row` tiles, offset by
 // half a tile, each darker under the row above it.
 Image roof_tiles_image(int size, int rows, int per_row, float r, float g, float b);

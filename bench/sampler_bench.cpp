@@ -79,6 +79,10 @@ int main() {
     tri.params.mag_filter = GL_LINEAR;
     for (int k = 0; k <= 8; ++k) tri.levels[0][size_t(k)] = image(256 >> k, 256 >> k);
     auto b = make_sampler(tri);
+    // The GL defaults (NEAREST_MIPMAP_LINEAR / LINEAR): the generic path.
+    TextureObject def = tri;
+    def.params.min_filter = GL_NEAREST_MIPMAP_LINEAR;
+    auto d = make_sampler(def);
     const int frames = 20;
     // The loop's own cost (coordinates, the call) with a function that only writes.
     Sampler empty = *a;
@@ -94,5 +98,7 @@ int main() {
                 run(*a, false, frames));
     run(*b, true, 2);
     std::printf("%-50s %6.2f ns/fragment\n", b->name.c_str(), run(*b, true, frames));
+    run(*d, true, 2);
+    std::printf("%-50s %6.2f ns/fragment\n", d->name.c_str(), run(*d, true, frames));
     return 0;
 }

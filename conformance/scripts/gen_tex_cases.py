@@ -267,21 +267,15 @@ LLVMPIPE_LOG2 = ('Mesa 22.3.6 llvmpipe computes lambda with a piecewise approxim
                  '206), i.e. a scale factor below max(m_u, m_v), the least GL 1.5 section 3.8.8 allows; the '
                  'tex_mip_select_* and tex_mip_*lod* cases check MIPMAP_LINEAR at exact lambdas instead')
 
-QUAD_CUT = ('our level of detail comes from the coordinate differences over each 2x2 pixel quad as llvmpipe\'s does '
-            '(libgl_shim/texture/sample_lod.h), but a quad split between the plane\'s two triangles has only the rows '
-            'holding live fragments of each triangle computed (fragment/routine.cpp sets l0/l1 to those rows), so it '
-            'falls back to the exact per-pixel derivatives, which lie half a pixel from the quad differences: a few '
-            'pixels along the split pick the next mipmap level (checked: with l0/l1 rounded to whole pairs of rows '
-            'both sizes pass)')
-
 MIN_FILTERS = ['NEAREST_MIPMAP_NEAREST', 'LINEAR_MIPMAP_NEAREST', 'NEAREST_MIPMAP_LINEAR', 'LINEAR_MIPMAP_LINEAR']
 
 
 @case
 def mip_planes():
     for f in MIN_FILTERS:
-        xf = ([LLVMPIPE_LOG2] if f.endswith('MIPMAP_LINEAR') else
-              ['64x64 ' + QUAD_CUT] if f == 'NEAREST_MIPMAP_NEAREST' else [QUAD_CUT])
+        # *_MIPMAP_NEAREST pass: the level of detail from the differences over
+        # each 2x2 quad, whole quads computed (fragment/routine.cpp), as llvmpipe.
+        xf = [LLVMPIPE_LOG2] if f.endswith('MIPMAP_LINEAR') else []
         s = Stream('tex_mip_plane_' + f.lower(), 'a receding plane mipmapped with GL_%s' % f, xfail=xf, comment=f'''
             GL 1.5 section 3.8.8 (mipmapping): a floor plane from z = -1.5 to -12 under a
             perspective projection, wider than the view (x -60..60, s -3..3) and t 0..4.3 along

@@ -221,10 +221,41 @@ inline void apply_env(const EnvOps& e, const v8f tx[4], v8f col[4]) {
 
 // ------------------------------------------------------------------ the routine
 
+// sample_single of sample_fast2d.cpp on 8 lanes: the base level, NEAREST or LINEAR.
+template <bool Lin>
+inline void base_level_row(const v8f tc[2], const texture::LevelView& lb, const AxisV& ax0, const AxisV& ay0,
+                           int sh0, v8f tx[4]) {
+    const uint32_t* const tex0 = lb.texels;
+    if constexpr (!Lin) {
+        const v8i i = nearest_index(tc[0] * lb.fw, ax0);
+        const v8i j = nearest_index(tc[1] * lb.fh, ay0);
+        const v8u w = gather(tex0, (j << sh0) + i);
+        for (int c = 0; c < 4; ++c) tx[c] = chan8(w, c) * kTex1_255;
+    } else {
+        v8i i0, i1, j0, j1;
+        v8f al, be;
+        linear_index(tc[0] * lb.fw, ax0, i0, i1, al);
+        linear_index(tc[1] * lb.fh, ay0, j0, j1, be);
+        v8u t00, t10, t01, t11;
+        if (!span_fetch(tex0, lb.w, lb.w, i0, i1, j0, j1, t00, t10, t01, t11)) {
+            const v8i r0 = j0 << sh0, r1 = j1 << sh0;
+            t00 = gather(tex0, r0 + i0);
+            t10 = gather(tex0, r0 + i1);
+            t01 = gather(tex0, r1 + i0);
+            t11 = gather(tex0, r1 + i1);
+        }
+        v8f v[4];
+        bilinear8(t00, t10, t01, t11, weight8v(al), be, v);
+        for (int c = 0; c < 4; ++c) tx[c] = v[c] * kTex1_65280;
+    }
+}
+
 // Kind: 1 NEAREST, 2 LINEAR (one level); mipmapped (the filter inside a level
 // the magnification filter's): 3 LINEAR_MIPMAP_LINEAR, 4 LINEAR_MIPMAP_NEAREST,
 // 5 NEAREST_MIPMAP_NEAREST, 6 NEAREST_MIPMAP_LINEAR.
-template <int Depth /*0 off, 1 less, 2 lequal*/, bool ZW, int Kind>
+// Mixed (mipmapped kinds): the magnification filter is the other filter; lanes
+// with lambda <= c take the base level with it (sample_mip<..., Mixed>).
+template <int Depth /*0 off, 1 less, 2 lequal*/, bool ZW, int Kind, bool Mixed = false>
 void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& tally) {
     constexpr bool Mip = Kind >= 3;
     constexpr bool Lin = Kind == 2 || Kind == 3 || Kind == 4;  // LINEAR inside a level
@@ -271,13 +302,12 @@ void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& 
     // The sampler (sample_single / sample_mip of sample_fast2d.cpp).
     const texture::Sampler& smp = *p.params->tex[0].sampler;
     const texture::LevelView& lb = smp.views[0][size_t(smp.base_level)];
-    const uint32_t* const tex0 = lb.texels;
     const int sh0 = __builtin_ctz(unsigned(lb.w));
     const AxisV ax0 = axis_of(smp.fast_edge_s, v8i{} + lb.w, splat(lb.fw));
     const AxisV ay0 = axis_of(smp.fast_edge_t, v8i{} + lb.h, splat(lb.fh));
     // Mipmaps: the levels' texels and the lambda setup (lod::make_setup).
     const uint32_t* lev_ptr[texture::kMaxTextureLevels] = {};
-    float lod_bias = 0, min_lod = 0, max_lod = 0;
+    float lod_bias = 0, min_lod = 0, max_lod = 0, lod_c = 0;
     int nlev = 0;
     if constexpr (Mip) {
         const float bias = smp.params.lod_bias + p.params->tex[0].lod_bias;
@@ -286,6 +316,9 @@ void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& 
         min_lod = smp.params.min_lod;
         max_lod = smp.params.max_lod;
         nlev = smp.max_level - smp.base_level;
+        const GLenum mn = smp.params.min_filter;  // 3.8.9: the switch-over point c
+        lod_c = smp.params.mag_filter == GL_LINEAR && (mn == GL_NEAREST_MIPMAP_NEAREST || mn == GL_LINEAR_MIPMAP_NEAREST)
+                    ? 0.5f : 0.0f;
         for (int k = 0; k <= nlev; ++k) lev_ptr[k] = smp.views[0][size_t(smp.base_level + k)].texels;
     }
 
@@ -294,12 +327,6 @@ void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& 
     const size_t width = size_t(t.width);
     const int ncols = b.ncols, bx = b.bx, by = b.by, oy = p.oy;
     const bool full = ncols == 8;
-    // The rows the composed routine computes (run_stages: [l0, l1) of the
-    // block's mask at entry); a 2x2 quad takes its level of detail from
-    // coordinate differences only when both its rows are among them
-    // (lod::quad_derivatives).
-    const int row_lo = mask ? __builtin_ctzll(mask) >> 3 : 8;
-    const int row_hi = mask ? (63 - __builtin_clzll(mask)) >> 3 : -1;
     // Row pairs (2j, 2j + 1): the 2x2 quads of the level of detail.
     for (int r0 = 0; r0 < 8; r0 += 2) {
         uint32_t rms[2];
@@ -388,15 +415,14 @@ void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& 
         if constexpr (Mip) {
             // lod::quad_derivatives: d/dx = c(x0 + 1, y1) - c(x0, y1),
             // d/dy = c(x0, y1) - c(x0, y0) for all four pixels of each quad.
-            if (r0 >= row_lo && r0 + 1 <= row_hi) {
-                for (int k = 0; k < 2; ++k) {
-                    const v8f up = TC[1][k], down = TC[0][k];
-                    const v8f a = __builtin_shufflevector(up, up, 0, 0, 2, 2, 4, 4, 6, 6);
-                    const v8f a1 = __builtin_shufflevector(up, up, 1, 1, 3, 3, 5, 5, 7, 7);
-                    const v8f d0 = __builtin_shufflevector(down, down, 0, 0, 2, 2, 4, 4, 6, 6);
-                    DX[0][k] = DX[1][k] = a1 - a;
-                    DY[0][k] = DY[1][k] = a - d0;
-                }
+            // Both rows are computed (run_stages computes whole row pairs).
+            for (int k = 0; k < 2; ++k) {
+                const v8f up = TC[1][k], down = TC[0][k];
+                const v8f a = __builtin_shufflevector(up, up, 0, 0, 2, 2, 4, 4, 6, 6);
+                const v8f a1 = __builtin_shufflevector(up, up, 1, 1, 3, 3, 5, 5, 7, 7);
+                const v8f d0 = __builtin_shufflevector(down, down, 0, 0, 2, 2, 4, 4, 6, 6);
+                DX[0][k] = DX[1][k] = a1 - a;
+                DY[0][k] = DY[1][k] = a - d0;
             }
         }
         for (int h = 0; h < 2; ++h) {
@@ -411,27 +437,8 @@ void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& 
             const size_t off = size_t(by + r0 + h) * width + size_t(bx);
             // The sample function.
             v8f tx[4];
-            if constexpr (Kind == 1) {
-                const v8i i = nearest_index(tc[0] * lb.fw, ax0);
-                const v8i j = nearest_index(tc[1] * lb.fh, ay0);
-                const v8u w = gather(tex0, (j << sh0) + i);
-                for (int c = 0; c < 4; ++c) tx[c] = chan8(w, c) * kTex1_255;
-            } else if constexpr (Kind == 2) {
-                v8i i0, i1, j0, j1;
-                v8f al, be;
-                linear_index(tc[0] * lb.fw, ax0, i0, i1, al);
-                linear_index(tc[1] * lb.fh, ay0, j0, j1, be);
-                v8u t00, t10, t01, t11;
-                if (!span_fetch(tex0, lb.w, lb.w, i0, i1, j0, j1, t00, t10, t01, t11)) {
-                    const v8i r0 = j0 << sh0, r1 = j1 << sh0;
-                    t00 = gather(tex0, r0 + i0);
-                    t10 = gather(tex0, r0 + i1);
-                    t01 = gather(tex0, r1 + i0);
-                    t11 = gather(tex0, r1 + i1);
-                }
-                v8f v[4];
-                bilinear8(t00, t10, t01, t11, weight8v(al), be, v);
-                for (int c = 0; c < 4; ++c) tx[c] = v[c] * kTex1_65280;
+            if constexpr (!Mip) {
+                base_level_row<Kind == 2>(tc, lb, ax0, ay0, sh0, tx);
             } else {
                 // sample_mip pass 1: rho (lod::rho_of, the largest absolute
                 // partial derivative), lambda (lod::lambda_of), the level(s).
@@ -503,6 +510,14 @@ void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& 
                     if constexpr (MipLin) tx[c] = (lv[0][c] + fr * (lv[1][c] - lv[0][c])) * kScale;
                     else tx[c] = lv[0][c] * kScale;
                 }
+                if constexpr (Mixed) {
+                    const v8i mag = (v8i)(lambda <= lod_c);
+                    if (bits8(mag)) {
+                        v8f tm[4];
+                        base_level_row<!Lin>(tc, lb, ax0, ay0, sh0, tm);
+                        for (int c = 0; c < 4; ++c) tx[c] = mag ? tm[c] : tx[c];
+                    }
+                }
             }
             apply_env(env, tx, col);
             if (fog) fog_row(col, (splat(fv0) + p1 * fd1) + p2 * fd2, fog_e, fog_sc, fog_c);
@@ -525,11 +540,16 @@ void fused_tex_entry(const Prim& p, const Target& t, FragBlock& b, raster::FragT
     if constexpr (!Deriv) {
         if (kind == K::Linear) return fused_tex<Depth, ZW, 2>(p, t, b, tally);
         if (kind == K::Nearest) return fused_tex<Depth, ZW, 1>(p, t, b, tally);
-    } else {
+    } else if (!p.params->tex[0].sampler->fast_mixed) {
         if (kind == K::LinearMipLinear) return fused_tex<Depth, ZW, 3>(p, t, b, tally);
         if (kind == K::LinearMipNearest) return fused_tex<Depth, ZW, 4>(p, t, b, tally);
         if (kind == K::NearestMipNearest) return fused_tex<Depth, ZW, 5>(p, t, b, tally);
         if (kind == K::NearestMipLinear) return fused_tex<Depth, ZW, 6>(p, t, b, tally);
+    } else {
+        if (kind == K::NearestMipLinear) return fused_tex<Depth, ZW, 6, true>(p, t, b, tally);  // the GL defaults
+        if (kind == K::NearestMipNearest) return fused_tex<Depth, ZW, 5, true>(p, t, b, tally);
+        if (kind == K::LinearMipLinear) return fused_tex<Depth, ZW, 3, true>(p, t, b, tally);
+        if (kind == K::LinearMipNearest) return fused_tex<Depth, ZW, 4, true>(p, t, b, tally);
     }
     const uint64_t before = tally.tested;
     run_stages(p, t, b, tally);

@@ -107,9 +107,12 @@ void run_stages(const raster::Prim& p, const raster::Target& t, FragBlock& b, ra
     const FragmentRoutine& r = *p.routine;
     if (!b.mask) return;
     tally.tested += uint64_t(__builtin_popcountll(b.mask));
-    // Only the rows holding live fragments are computed.
-    b.l0 = (__builtin_ctzll(b.mask) >> 3) << 3;
-    b.l1 = ((63 - __builtin_clzll(b.mask)) | 7) + 1;
+    // Only the rows holding live fragments are computed, in whole pairs of
+    // rows (2j, 2j + 1): the 2x2 quads whose coordinate differences give the
+    // level of detail (texture/sample_lod.h quad_derivatives) are then never
+    // cut, wherever a primitive's edge runs.
+    b.l0 = (__builtin_ctzll(b.mask) >> 4) << 4;
+    b.l1 = ((63 - __builtin_clzll(b.mask)) | 15) + 1;
     const int first_dst = t.color2 ? r.first_color_destination : r.nstages;
     for (int i = 0; i < first_dst; ++i) {
         r.stages[i](p, t, b);

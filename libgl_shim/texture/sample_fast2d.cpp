@@ -1,8 +1,8 @@
 // Specialised sample functions for the common 2D colour textures: no border,
 // power-of-two sizes, TEXTURE_WRAP_S/T each REPEAT or CLAMP_TO_EDGE, and
 //   - one level, NEAREST or LINEAR for both filters (no level of detail);
-//   - mipmapped, the magnification filter the minification filter's filter
-//     inside a level (LINEAR with LINEAR_MIPMAP_*, NEAREST with NEAREST_MIPMAP_*).
+//   - mipmapped, any minification filter with either magnification filter
+//     (when they differ, "mixed", lanes with lambda <= c are magnified).
 // Same formulas as the generic path (sample_generic.cpp), in the same order,
 // arranged in passes over the 64 lanes so that GCC vectorises the address and
 // weight pass and the blend pass (this file is compiled once with the baseline
@@ -204,7 +204,11 @@ void sample_single(const Sampler& smp, const SampleInput& in, float out[4][64]) 
 
 // Mipmapped: lambda per lane (3.8.8), then one level (MIPMAP_NEAREST) or two
 // blended by frac(lambda) (MIPMAP_LINEAR), each filtered by NEAREST or LINEAR.
-template <bool Linear, bool MipLinear, int WS, int WT>
+// Mixed: the magnification filter is the other one (e.g. the GL defaults,
+// NEAREST_MIPMAP_LINEAR / LINEAR): lanes with lambda <= c (3.8.9, no
+// derivatives given: all, as the generic path) take sample_single's value
+// of the base level with the magnification filter instead.
+template <bool Linear, bool MipLinear, int WS, int WT, bool Mixed>
 void sample_mip(const Sampler& smp, const SampleInput& in, float out[4][64]) {
     const lod::LodSetup L = lod::make_setup(smp, in.unit_lod_bias);
     const int b = smp.base_level;
@@ -222,6 +226,8 @@ void sample_mip(const Sampler& smp, const SampleInput& in, float out[4][64]) {
     alignas(32) uint32_t wa[NL][64];
     alignas(32) float be[NL][64], fr[64];
     alignas(32) uint32_t tx[NL][4][64];
+    alignas(32) uint8_t mag[64];  // Mixed: lambda <= c
+    bool any_mag = false;
     // Pass 1: lambda and the levels (eq. 3.19, 3.20; rho from the base level).
     if (in.dsdx && in.dsdy && in.dtdx && in.dtdy) {
         lod::QuadDerivs D;  // per 2x2 quad (sample_lod.h)
@@ -234,6 +240,10 @@ void sample_mip(const Sampler& smp, const SampleInput& in, float out[4][64]) {
             const float ux = DSX[l] * fw0, vx = DTX[l] * fh0;
             const float uy = DSY[l] * fw0, vy = DTY[l] * fh0;
             const float lambda = lod::lambda_of(lod::rho_of(ux, uy, vx, vy, 0.0f, 0.0f), L);
+            if constexpr (Mixed) {
+                mag[l] = lambda <= L.c ? 1 : 0;
+                any_mag = any_mag || mag[l];
+            }
             if constexpr (MipLinear) {
                 int k1, k2;
                 float f;
@@ -250,7 +260,9 @@ void sample_mip(const Sampler& smp, const SampleInput& in, float out[4][64]) {
         for (int l = l0; l < l1; ++l) {
             for (int n = 0; n < NL; ++n) lev[n][l] = 0;
             fr[l] = 0.0f;
+            mag[l] = 1;
         }
+        any_mag = Mixed;
     }
     // Pass 2: addresses and weights in each lane's level(s). Level b + k has
     // size max(1, size_b / 2^k) (3.8.10 chain), row stride its width.
@@ -314,23 +326,33 @@ void sample_mip(const Sampler& smp, const SampleInput& in, float out[4][64]) {
             }
         }
     }
+    if constexpr (Mixed) {
+        if (any_mag) {
+            alignas(32) float mo[4][64];
+            sample_single<!Linear, WS, WT>(smp, in, mo);
+            for (int c = 0; c < 4; ++c)
+                for (int l = l0; l < l1; ++l) out[c][l] = mag[l] ? mo[c][l] : out[c][l];
+        }
+    }
 }
 
-template <bool Linear, int WS, int WT>
+template <bool Linear, int WS, int WT, bool Mixed>
 SampleFn pick_mip(bool mip_linear) {
-    return mip_linear ? &sample_mip<Linear, true, WS, WT> : &sample_mip<Linear, false, WS, WT>;
+    return mip_linear ? &sample_mip<Linear, true, WS, WT, Mixed> : &sample_mip<Linear, false, WS, WT, Mixed>;
 }
 
+// linear: the filter inside a level (the magnification filter's unless mixed).
 template <int WS, int WT>
-SampleFn pick(bool mipmapped, bool linear, bool mip_linear) {
+SampleFn pick(bool mipmapped, bool linear, bool mip_linear, bool mixed) {
     if (!mipmapped) return linear ? &sample_single<true, WS, WT> : &sample_single<false, WS, WT>;
-    return linear ? pick_mip<true, WS, WT>(mip_linear) : pick_mip<false, WS, WT>(mip_linear);
+    if (mixed) return linear ? pick_mip<true, WS, WT, true>(mip_linear) : pick_mip<false, WS, WT, true>(mip_linear);
+    return linear ? pick_mip<true, WS, WT, false>(mip_linear) : pick_mip<false, WS, WT, false>(mip_linear);
 }
 
 template <int WS>
-SampleFn pick_t(wrap::Mode wt, bool mipmapped, bool linear, bool mip_linear) {
-    return wt == wrap::Repeat ? pick<WS, wrap::Repeat>(mipmapped, linear, mip_linear)
-                              : pick<WS, wrap::ClampToEdge>(mipmapped, linear, mip_linear);
+SampleFn pick_t(wrap::Mode wt, bool mipmapped, bool linear, bool mip_linear, bool mixed) {
+    return wt == wrap::Repeat ? pick<WS, wrap::Repeat>(mipmapped, linear, mip_linear, mixed)
+                              : pick<WS, wrap::ClampToEdge>(mipmapped, linear, mip_linear, mixed);
 }
 
 }  // namespace
@@ -346,13 +368,15 @@ SampleFn choose_fast_2d(Sampler& smp) {
         const LevelView& v = smp.views[0][size_t(lv)];
         if (v.bx != 0 || !v.pow2 || !v.texels || v.stride_y != v.w) return nullptr;
     }
-    const bool linear = P.mag_filter == GL_LINEAR;
-    bool mipmapped;
+    bool linear = P.mag_filter == GL_LINEAR;
+    bool mipmapped, mixed = false;
     if (!smp.needs_derivatives) {
         mipmapped = false;  // one level, both filters alike
     } else {
-        if (!lod::is_mipmap(P.min_filter) || lod::min_is_linear_within(P.min_filter) != linear) return nullptr;
+        if (!lod::is_mipmap(P.min_filter)) return nullptr;
         mipmapped = true;
+        mixed = lod::min_is_linear_within(P.min_filter) != linear;
+        linear = lod::min_is_linear_within(P.min_filter);
     }
     const bool mip_linear = lod::min_is_mip_linear(P.min_filter);
     using K = Sampler::FastKind;
@@ -362,10 +386,11 @@ SampleFn choose_fast_2d(Sampler& smp) {
     smp.fast_kind = !mipmapped ? (linear ? K::Linear : K::Nearest)
                     : mip_linear ? (linear ? K::LinearMipLinear : K::NearestMipLinear)
                                  : (linear ? K::LinearMipNearest : K::NearestMipNearest);
+    smp.fast_mixed = mixed;
     smp.fast_edge_s = ws == wrap::ClampToEdge;
     smp.fast_edge_t = wt == wrap::ClampToEdge;
-    return ws == wrap::Repeat ? pick_t<wrap::Repeat>(wt, mipmapped, linear, mip_linear)
-                              : pick_t<wrap::ClampToEdge>(wt, mipmapped, linear, mip_linear);
+    return ws == wrap::Repeat ? pick_t<wrap::Repeat>(wt, mipmapped, linear, mip_linear, mixed)
+                              : pick_t<wrap::ClampToEdge>(wt, mipmapped, linear, mip_linear, mixed);
 }
 
 }  // namespace glshim::texture

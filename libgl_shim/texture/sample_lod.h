@@ -118,9 +118,9 @@ inline float lambda_of(float rho, const LodSetup& s) {
 // reference's (the tex_mip_plane_* conformance streams show it). We take the
 // same differences when the lanes are the pixels of a block
 // (SampleInput::pixel_block) and all four lanes of the quad are computed
-// ([l0, l1), which the fragment routine sets to whole rows); elsewhere (a
-// quad cut by l0 or l1, callers sampling unrelated points) the given exact
-// derivatives. The coordinates of lanes outside the primitive are the
+// ([l0, l1), which the fragment routines set to whole pairs of rows, so
+// every quad is); elsewhere (a quad cut by l0 or l1, callers sampling
+// unrelated points) the given exact derivatives. The coordinates of lanes outside the primitive are the
 // extrapolated plane equations, as the reference's helper pixels.
 // out[0..5] = ds/dx, ds/dy, dt/dx, dt/dy, dr/dx, dr/dy; coordinates 0 .. n - 1
 // (1D: s; 2D: s, t; 3D and cube maps: s, t, r), the others' derivatives 0.

@@ -188,6 +188,9 @@ struct Sampler {
     enum class FastKind : uint8_t { None, Nearest, Linear, NearestMipNearest, LinearMipNearest, NearestMipLinear,
                                     LinearMipLinear };
     FastKind fast_kind = FastKind::None;
+    // Mipmapped kinds: the magnification filter is not the filter inside a
+    // level (e.g. NEAREST_MIPMAP_LINEAR / LINEAR); lambda <= c magnifies.
+    bool fast_mixed = false;
     bool fast_edge_s = false, fast_edge_t = false;
 };
 

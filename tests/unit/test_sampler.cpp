@@ -484,9 +484,11 @@ TEST(SamplerLod, DerivativesPerQuad) {
     }
 }
 
-// A 4x4 level 0 whose NEAREST and LINEAR results differ at (0.3, 0.3).
+// A 4x4 level 0 whose NEAREST and LINEAR results differ at (0.4375, 0.4375):
+// alpha = beta = 1/4, a multiple of 1/256, so the LINEAR of the fast paths
+// (weights in 1/256, sample_fast2d.cpp) is the exact one too.
 TEST(SamplerLod, SwitchOverPointC) {
-    const float s = 1.7f / 4, t = 1.7f / 4;
+    const float s = 1.75f / 4, t = 1.75f / 4;
     auto check = [&](GLenum minf, GLenum magf, float lambda, bool want_linear) {
         TextureObject o = object(Target::T2D, minf, magf);
         o.params.max_level = 0;  // one level: the chain is complete
@@ -496,10 +498,10 @@ TEST(SamplerLod, SwitchOverPointC) {
         Call c;
         c.derivs(std::exp2(lambda) / 4);
         const auto got = sample_at(*smp, s, t, 0, &c);
-        // NEAREST: texel (1, 1); LINEAR: i0 = j0 = 1, alpha = beta = 0.2.
+        // NEAREST: texel (1, 1); LINEAR: i0 = j0 = 1, alpha = beta = 0.25.
         for (int k = 0; k < 4; ++k) {
             const double want = want_linear
-                                    ? bilinear(tex44(1, 1, 0), tex44(2, 1, 0), tex44(1, 2, 0), tex44(2, 2, 0), k, 0.2, 0.2)
+                                    ? bilinear(tex44(1, 1, 0), tex44(2, 1, 0), tex44(1, 2, 0), tex44(2, 2, 0), k, 0.25, 0.25)
                                     : ch(tex44(1, 1, 0), k);
             EXPECT_NEAR(got[k], want, 2e-6) << "min " << minf << " mag " << magf << " lambda " << lambda;
         }
@@ -877,7 +879,10 @@ TEST(SamplerChoice, FastPathsMatchGenericBytes) {
                             Call g = c;
                             c.run(*smp);
                             g.run_generic(*smp);
-                            if (magf == GL_NEAREST) {  // the same bytes
+                            const bool linear_somewhere =
+                                magf == GL_LINEAR || minf == GL_LINEAR || minf == GL_LINEAR_MIPMAP_NEAREST ||
+                                minf == GL_LINEAR_MIPMAP_LINEAR;
+                            if (!linear_somewhere) {  // NEAREST only: the same bytes
                                 ASSERT_EQ(std::memcmp(c.out, g.out, sizeof c.out), 0) << smp->name << " rep " << rep;
                                 continue;
                             }
@@ -893,6 +898,26 @@ TEST(SamplerChoice, FastPathsMatchGenericBytes) {
                     }
     EXPECT_GE(fast_seen, 40);
     EXPECT_GT(worst, 0.0f);  // the LINEAR paths were compared (they differ somewhere)
+}
+
+// The GL defaults (NEAREST_MIPMAP_LINEAR / LINEAR) and the other mixed
+// filter pairs take the specialised mipmap functions (FastPathsMatchGenericBytes
+// compares them with the generic path), and the fused routines are told so.
+TEST(SamplerChoice, MixedFiltersAreFast) {
+    for (GLenum minf : {GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST_MIPMAP_NEAREST})
+        for (GLenum magf : {GL_LINEAR}) {
+            auto smp = make_sampler(chain_16(minf, magf));
+            ASSERT_TRUE(smp->complete);
+            EXPECT_NE(smp->sample, &sample_generic) << smp->name;
+            EXPECT_TRUE(smp->fast_mixed) << smp->name;
+        }
+    for (GLenum minf : {GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_NEAREST}) {
+        auto smp = make_sampler(chain_16(minf, GL_NEAREST));
+        EXPECT_NE(smp->sample, &sample_generic) << smp->name;
+        EXPECT_TRUE(smp->fast_mixed) << smp->name;
+        auto same = make_sampler(chain_16(minf, GL_LINEAR));
+        EXPECT_FALSE(same->fast_mixed) << same->name;
+    }
 }
 
 // Where alpha is a multiple of 1/256 the specialised LINEAR paths are exact:

@@ -164,9 +164,6 @@ inline v8f vlog2_approx(v8f x) {
     return e + p;
 }
 
-// lod::absf: x < 0 ? -x : x (NaN stays NaN).
-inline v8f vabs(v8f x) { return x < 0.0f ? -x : x; }
-
 // ------------------------------------------------------------------ the texture environment (table 3.22)
 
 // What stage_env does to the RGB and to the alpha for a mode and base format.
@@ -440,13 +437,13 @@ void fused_tex(const Prim& p, const Target& t, FragBlock& b, raster::FragTally& 
             if constexpr (!Mip) {
                 base_level_row<Kind == 2>(tc, lb, ax0, ay0, sh0, tx);
             } else {
-                // sample_mip pass 1: rho (lod::rho_of, the largest absolute
-                // partial derivative), lambda (lod::lambda_of), the level(s).
+                // sample_mip pass 1: rho^2 (lod::rho2_of; the w terms of a 2D
+                // texture add 0 to squares, which changes nothing), lambda
+                // (lod::lambda_of), the level(s).
                 const v8f ux = dx[0] * lb.fw, vx = dx[1] * lb.fh;
                 const v8f uy = dy[0] * lb.fw, vy = dy[1] * lb.fh;
-                const v8f mu = vmax(vabs(ux), vabs(uy)), mv = vmax(vabs(vx), vabs(vy));
-                const v8f rho = vmax(vmax(mu, mv), splat(0.0f));
-                v8f lambda = vlog2_approx(rho) + lod_bias;
+                const v8f rho2 = vmax(ux * ux + vx * vx, uy * uy + vy * vy);  // rx2 > ry2 ? rx2 : ry2
+                v8f lambda = splat(0.5f) * vlog2_approx(rho2) + lod_bias;
                 lambda = vmin(vmax(lambda, splat(min_lod)), splat(max_lod));
                 v8i lev[2];
                 v8f fr;

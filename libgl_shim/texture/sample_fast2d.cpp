@@ -239,7 +239,7 @@ void sample_mip(const Sampler& smp, const SampleInput& in, float out[4][64]) {
         for (int l = l0; l < l1; ++l) {
             const float ux = DSX[l] * fw0, vx = DTX[l] * fh0;
             const float uy = DSY[l] * fw0, vy = DTY[l] * fh0;
-            const float lambda = lod::lambda_of(lod::rho_of(ux, uy, vx, vy, 0.0f, 0.0f), L);
+            const float lambda = lod::lambda_of(lod::rho2_of(ux, uy, vx, vy, 0.0f, 0.0f), L);
             if constexpr (Mixed) {
                 mag[l] = lambda <= L.c ? 1 : 0;
                 any_mag = any_mag || mag[l];
@@ -382,7 +382,7 @@ SampleFn choose_fast_2d(Sampler& smp) {
     using K = Sampler::FastKind;
     // The fused textured routines (fragment/fused_texture_impl.h) have row
     // code for every kind, with sample_lod.h's level of detail (quad
-    // differences, rho_of) for the mipmapped ones.
+    // differences, rho2_of) for the mipmapped ones.
     smp.fast_kind = !mipmapped ? (linear ? K::Linear : K::Nearest)
                     : mip_linear ? (linear ? K::LinearMipLinear : K::NearestMipLinear)
                                  : (linear ? K::LinearMipNearest : K::NearestMipNearest);

@@ -165,7 +165,7 @@ void sample_generic(const Sampler& smp, const SampleInput& in, float out[4][64])
             // eq. 3.19 / 3.20: rho from (u, v, w) = (s w_t, t h_t, r d_t) of the base level.
             const float ux = dx[0] * lb.fw, vx = dx[1] * lb.fh, wx = dx[2] * lb.fd;
             const float uy = dy[0] * lb.fw, vy = dy[1] * lb.fh, wy = dy[2] * lb.fd;
-            const float lambda = lod::lambda_of(lod::rho_of(ux, uy, vx, vy, wx, wy), S.L);
+            const float lambda = lod::lambda_of(lod::rho2_of(ux, uy, vx, vy, wx, wy), S.L);
             if (lambda > S.L.c) {  // minification
                 linear = S.min_linear;
                 if (S.mip) {

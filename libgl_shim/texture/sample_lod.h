@@ -70,37 +70,27 @@ inline LodSetup make_setup(const Sampler& smp, float unit_bias) {
 }
 
 // 3.8.8: the scale factor rho from the partial derivatives of
-// (u, v, w) = (s w_t, t h_t, r d_t) of the base level along window x and y.
-// Eq. 3.21 defines rho as the longer of the two derivative vectors; the
-// section allows any f(x, y) continuous and monotonically increasing in each
-// |du/dx| ... |dw/dy| with max(m_u, m_v, m_w) <= f <= m_u + m_v + m_w, where
-// m_u = max(|du/dx|, |du/dy|) (and so on). We use the lower bound,
-// f = max(m_u, m_v, m_w) = the largest absolute partial derivative, which is
-// what the conformance reference (Mesa 22.3 llvmpipe, its default "rho
-// approximation") uses: with the vector lengths a receding or rotated texture
-// selected up to log2(sqrt 2) = 0.5 levels coarser than the reference.
-// Unused dimensions pass 0. Plain float operations (|x| by a select, no
-// libm): every build gives the same bits. NaN gives NaN or a NaN-free
-// operand (the clamp of lambda_of brings either into range).
-inline float absf(float x) { return x < 0.0f ? -x : x; }
-inline float rho_of(float ux, float uy, float vx, float vy, float wx, float wy) {
-    float mu = absf(ux), m = absf(uy);
-    mu = mu > m ? mu : m;
-    float mv = absf(vx);
-    m = absf(vy);
-    mv = mv > m ? mv : m;
-    float mw = absf(wx);
-    m = absf(wy);
-    mw = mw > m ? mw : m;
-    float r = mu > mv ? mu : mv;
-    return r > mw ? r : mw;
+// (u, v, w) = (s w_t, t h_t, r d_t) of the base level along window x and y,
+// eq. 3.21 itself: rho = max(|d(u,v,w)/dx|, |d(u,v,w)/dy|), the longer of the
+// two derivative vectors, returned squared (lambda_of halves the log2, no
+// square root). The section also allows approximations between
+// max(m_u, m_v, m_w) and m_u + m_v + m_w; the conformance reference (Mesa 22.3
+// llvmpipe) measures close to the vector lengths where two derivatives are
+// both large (a texture seen at a grazing angle: the demo traces of
+// glshim-textures), which the lower bound max(m_u, m_v, m_w) misses by up to a
+// third of a level. Unused dimensions pass 0 (adding 0 changes nothing). Plain
+// float operations in a fixed order: every build gives the same bits.
+inline float rho2_of(float ux, float uy, float vx, float vy, float wx, float wy) {
+    const float rx2 = (ux * ux + vx * vx) + wx * wx;
+    const float ry2 = (uy * uy + vy * vy) + wy * wy;
+    return rx2 > ry2 ? rx2 : ry2;
 }
 
-// 3.8.8: lambda_base = log2(rho), plus the bias, then clamped to
-// [TEXTURE_MIN_LOD, TEXTURE_MAX_LOD] (NaN gives MIN_LOD). rho = 2^k gives
-// lambda_base = k exactly (log2_approx).
-inline float lambda_of(float rho, const LodSetup& s) {
-    const float l = log2_approx(rho) + s.bias;
+// 3.8.8: lambda_base = log2(rho) = log2(rho^2) / 2, plus the bias, then
+// clamped to [TEXTURE_MIN_LOD, TEXTURE_MAX_LOD] (NaN gives MIN_LOD).
+// rho = 2^k (rho^2 = 4^k) gives lambda_base = k exactly (log2_approx).
+inline float lambda_of(float rho2, const LodSetup& s) {
+    const float l = 0.5f * log2_approx(rho2) + s.bias;
     return clampf(l, s.min_lod, s.max_lod);
 }
 

@@ -374,43 +374,43 @@ TEST(SamplerLod, MipmapLinearLevelsAndBlend) {
     }
 }
 
-// 3.8.8: rho is the largest absolute partial derivative of (u, v, w), the
-// lower bound max(m_u, m_v, m_w) the section allows (sample_lod.h, rho_of).
+// 3.8.8 eq. 3.21: rho is the length of the longer of the derivative vectors
+// d(u,v,w)/dx and d(u,v,w)/dy (sample_lod.h, rho2_of gives rho^2).
 // Hand-computed: lambda = log2(rho) exactly at powers of two.
-TEST(SamplerLod, RhoIsTheLargestPartialDerivative) {
+TEST(SamplerLod, RhoIsTheLongerDerivativeVector) {
     // (du/dx, du/dy, dv/dx, dv/dy, dw/dx, dw/dy) in texels per pixel.
-    EXPECT_EQ(lod::rho_of(3, -4, 0.5f, 2, 0, 0), 4.0f);
-    EXPECT_EQ(lod::rho_of(2, 2, 2, 2, 0, 0), 2.0f);  // the vector lengths would give 2 sqrt 2
-    EXPECT_EQ(lod::rho_of(0.25f, -0.5f, 0, 0, 0, -8), 8.0f);
-    EXPECT_EQ(lod::rho_of(0, 0, 0, 0, 0, 0), 0.0f);
+    EXPECT_EQ(lod::rho2_of(3, -4, 0.5f, 2, 0, 0), 20.0f);  // x: 9 + 0.25, y: 16 + 4
+    EXPECT_EQ(lod::rho2_of(2, 2, 2, 2, 0, 0), 8.0f);       // rho = 2 sqrt 2 (the largest partial: 2)
+    EXPECT_EQ(lod::rho2_of(0.25f, -0.5f, 0, 0, 0, -8), 64.25f);
+    EXPECT_EQ(lod::rho2_of(0, 0, 0, 0, 0, 0), 0.0f);
     lod::LodSetup L;
     L.min_lod = -1000;
     L.max_lod = 1000;
-    for (int k = -6; k <= 12; ++k) EXPECT_EQ(lod::lambda_of(std::exp2(float(k)), L), float(k)) << k;
+    for (int k = -6; k <= 12; ++k) EXPECT_EQ(lod::lambda_of(std::exp2(float(2 * k)), L), float(k)) << k;
     L.bias = 0.5f;
-    EXPECT_EQ(lod::lambda_of(lod::rho_of(3, -4, 0.5f, 2, 0, 0), L), 2.5f);
-    EXPECT_LT(lod::lambda_of(0.0f, L), -120.0f);  // rho = 0: far on the magnification side
+    EXPECT_EQ(lod::lambda_of(lod::rho2_of(3, -4, 0, 0, 0, 0), L), 2.5f);  // rho = 4
+    EXPECT_LT(lod::lambda_of(0.0f, L), -60.0f);  // rho = 0: far on the magnification side
     L.min_lod = -2.0f;
     EXPECT_EQ(lod::lambda_of(0.0f, L), -2.0f);  // ... clamped to MIN_LOD
 
     // Through the sampler: MIPMAP_LINEAR shows lambda's fraction. d(u,v)/dx = (2, 2)
-    // texels: rho = 2, lambda = 1 exactly, level 1 alone (the vector length, 2.83,
-    // would blend levels 1 and 2 half and half).
+    // texels: rho = 2 sqrt 2, lambda = 1.5 exactly, levels 1 and 2 half and half
+    // (the largest partial derivative, 2, would give level 1 alone).
     auto smp = make_sampler(chain_16(GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST));
     Call c;
     c.derivs(2.0f / 16, 0, 2.0f / 16, 0);
-    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 1, 2, 0, "x: (2, 2)");
-    c.derivs(0.5f / 16, 1.0f / 16, -1.0f / 16, -4.0f / 16);  // |dv/dy| = 4: lambda 2
+    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 1, 2, 0.5, "x: (2, 2)");
+    c.derivs(0, 0, 0, -4.0f / 16);  // |dv/dy| = 4: lambda 2
     expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 2, 3, 0, "y: dv/dy -4");
-    c.derivs(3.0f / 16, 0, 3.0f / 16, 0);  // rho = 3: lambda = log2 3 = 1.585 (our log2 within 6e-5)
-    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 1, 2, std::log2(3.0) - 1, "x: (3, 3)");
+    c.derivs(3.0f / 16, 0, 3.0f / 16, 0);  // rho^2 = 18: lambda = log2(18) / 2 = 2.085 (our log2 within 6e-5)
+    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 2, 3, 0.5 * std::log2(18.0) - 2, "x: (3, 3)");
     c.derivs(0, 0, 0, 0);  // rho = 0: magnification
     expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 0, 0, 0, "zero");
-    // NEAREST_MIPMAP_NEAREST: rho = 2.75 (lambda 1.46) gives level 1; the vector
-    // (2.75, 2.75) is 3.89 long (lambda 1.96, level 2).
+    // NEAREST_MIPMAP_NEAREST: the vector (2.75, 2.75) is 3.89 long (lambda 1.96,
+    // level 2); the largest partial derivative, 2.75 (lambda 1.46), would give level 1.
     smp = make_sampler(chain_16(GL_NEAREST_MIPMAP_NEAREST, GL_NEAREST));
     c.derivs(2.75f / 16, 0, 2.75f / 16, 0);
-    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 1, 1, 0, "nearest: (2.75, 2.75)");
+    expect_mix(sample_at(*smp, 0.3f, 0.3f, 0, &c), 2, 2, 0, "nearest: (2.75, 2.75)");
     // 3D: w counts like u and v (dr/dy * depth = 8: lambda 3).
     TextureObject o = object(Target::T3D, GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST);
     for (int k = 0; k <= 4; ++k) {
@@ -419,7 +419,7 @@ TEST(SamplerLod, RhoIsTheLargestPartialDerivative) {
     }
     smp = make_sampler(o);
     ASSERT_TRUE(smp->complete);
-    c.derivs(1.0f / 16, 0, 0, 1.0f / 16, 0, 8.0f / 16);
+    c.derivs(1.0f / 16, 0, 0, 0, 0, 8.0f / 16);  // x: (1, 0, 0), y: (0, 0, 8)
     expect_mix(sample_at(*smp, 0.3f, 0.3f, 0.3f, &c), 3, 4, 0, "3d: dw/dy 8");
 }
 

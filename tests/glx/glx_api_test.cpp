@@ -399,8 +399,13 @@ void test_proc_address() {
             ++g_failures;
         }
     }
-    for (const char* n : {"glFooBar", "glXFooBar", "glActiveTextureARB", "glGenBuffers", "", "gl"})
+    for (const char* n : {"glFooBar", "glXFooBar", "glBindBufferARB", "glGenBuffers", "", "gl"})
         CHECK(glXGetProcAddressARB(reinterpret_cast<const GLubyte*>(n)) == nullptr);
+    // GL_ARB_multitexture (GL_EXTENSIONS names it): its ARB names are the core functions.
+    CHECK(glXGetProcAddressARB(reinterpret_cast<const GLubyte*>("glActiveTextureARB")) ==
+          reinterpret_cast<void (*)()>(dlsym(RTLD_DEFAULT, "glActiveTexture")));
+    CHECK(glXGetProcAddressARB(reinterpret_cast<const GLubyte*>("glMultiTexCoord2fARB")) ==
+          reinterpret_cast<void (*)()>(dlsym(RTLD_DEFAULT, "glMultiTexCoord2f")));
     // The ones GLFW fetches that way.
     for (const char* n : {"glGetIntegerv", "glGetString", "glClear"})
         CHECK(glXGetProcAddress(reinterpret_cast<const GLubyte*>(n)) != nullptr);

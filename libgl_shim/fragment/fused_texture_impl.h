@@ -1,19 +1,22 @@
 // Fused textured fragment routines: the commonest textured keys (one unit, a
 // 2D colour texture that texture/sample_fast2d.cpp samples, MODULATE, REPLACE
 // or DECAL, depth LESS/LEQUAL or none, flat or smooth colour, optionally the
-// standard blend and per-fragment linear fog) as one function each, row by row
-// in registers, instead of the composed stages' passes over the block's arrays.
+// standard blend and per-fragment linear fog) as one function each, two rows
+// at a time (a 2x2 quad's rows, for the level of detail) in registers,
+// instead of the composed stages' passes over the block's arrays.
 //
 // Every formula is the composed path's, operation for operation, so that the
 // bytes equal the scalar build's composed routine (tests/simd/simd_paths.py):
-//   stage_bary + stage_texture (q division, derivatives)  -> tex_coords_row
+//   stage_bary + stage_texture (q division, derivatives)  -> the row loop of fused_tex
 //   wrap::nearest / wrap::linear (texture/sample_wrap.h)   -> nearest_index / linear_index
-//   weight8 + bilinear4 (texture/sample_fast2d.cpp)       -> bilinear8
-//   lod::lambda_of / levels_linear (texture/sample_lod.h) -> lambda_row / levels_linear_v
-//   stage_env (table 3.22)                                -> apply_env
-// The texture's kind (Sampler::fast_kind) is known only when the draw runs
-// (binding another texture keeps the routine): the entry function switches on
-// it per block and runs the composed stages for kinds it has no row code for.
+//   weight8 + bilinear4, sample_single (sample_fast2d.cpp) -> weight8v, bilinear8, base_level_row
+//   lod::quad_derivatives / rho2_of / lambda_of / levels_* -> the Mip branch of fused_tex
+//   stage_env (table 3.22)                                -> env_ops / apply_env
+//   stage_fog, stage_blend_src_alpha, stage_write          -> fog_row, blend_row, store_row (stages_impl.h)
+// The texture's kind (Sampler::fast_kind, fast_mixed) is known only when the
+// draw runs (binding another texture keeps the routine): the entry function
+// switches on it per block and runs the composed stages for kinds it has no
+// row code for.
 //
 // Included by stages_impl.h inside the ISA namespace (needs its helpers).
 
